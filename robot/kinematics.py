@@ -1,0 +1,355 @@
+"""Closed-form kinematics of the 7-DOF leg (thesis table 1, chapter 2, appendices A and B).
+
+Every function is batched over leading axes and works in the leg's base frame ``0`` (the
+hip), in metres and radians. Standard DH: ``T_i = Rz(theta_i) Tz(d_i) Tx(a_i) Rx(alpha_i)``
+with ``a_i = 0``, ``d = (0, 0, d3, 0, d5, 0, 0)`` and
+``alpha = (pi/2, pi/2, -pi/2, pi/2, -pi/2, pi/2, 0)``. Frames 0-2 sit at the hip, 3-4 at the
+knee (the thesis's "elbow") and 5-7 at the ankle (the 6R arm's "wrist").
+
+Slips in the seed that the tests check: the printed theta4 formula is wrong, the half-angle
+form of appendix B is right; appendix A's sin(theta) lacks the division by |n x a|^2; the elbow
+is rotated about the hip-to-ankle axis (appendix B), not about p'_e (chapter 2).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from robot.geometry import DEFAULT_GEOMETRY
+
+DH_ALPHA = np.array([np.pi / 2, np.pi / 2, -np.pi / 2, np.pi / 2, -np.pi / 2, np.pi / 2, 0.0])
+"""The seven DH twist angles of table 1 (rad)."""
+
+SINGULAR_TOL = 1e-12
+"""Below this (a sine, or a length in metres) a joint axis counts as exactly degenerate and
+the thesis's rule applies: the preceding joint angle is set to 0."""
+
+SINGULAR_WARN = np.deg2rad(1.0)
+"""A solution whose theta2, theta4 or theta6 is within this of 0 or pi is flagged singular."""
+
+REACH_MARGIN = 0.005
+"""Targets beyond (1 - REACH_MARGIN) * (d3 + d5) are pulled back onto that sphere (appendix B
+uses the same 0.5 % margin)."""
+
+_D3 = DEFAULT_GEOMETRY.d3
+_D5 = DEFAULT_GEOMETRY.d5
+
+
+def _check_finite(name: str, x: np.ndarray) -> None:
+    if not np.all(np.isfinite(x)):
+        raise ValueError(f"{name} contains NaN or inf: pass finite numbers (metres, radians)")
+
+
+def dh_transforms(q: np.ndarray, d3: float = _D3, d5: float = _D5) -> np.ndarray:
+    """The seven link transforms ``T_{i-1,i}`` for joint angles ``q`` (..., 7): (..., 7, 4, 4)."""
+    q = np.asarray(q, dtype=float)
+    if q.shape[-1:] != (7,):
+        raise ValueError(f"q must have shape (..., 7), got {q.shape}")
+    c, s = np.cos(q), np.sin(q)
+    ca, sa = np.cos(DH_ALPHA), np.sin(DH_ALPHA)
+    d = np.array([0.0, 0.0, d3, 0.0, d5, 0.0, 0.0])
+    T = np.zeros(q.shape + (4, 4))
+    T[..., 0, 0] = c
+    T[..., 0, 1] = -s * ca
+    T[..., 0, 2] = s * sa
+    T[..., 1, 0] = s
+    T[..., 1, 1] = c * ca
+    T[..., 1, 2] = -c * sa
+    T[..., 2, 1] = sa
+    T[..., 2, 2] = ca
+    T[..., 2, 3] = d
+    T[..., 3, 3] = 1.0
+    return T
+
+
+def leg_frames(q: np.ndarray, d3: float = _D3, d5: float = _D5) -> np.ndarray:
+    """All DH frames ``T_base_i`` for i = 0..7 in the leg's base frame: (..., 8, 4, 4)."""
+    T = dh_transforms(q, d3, d5)
+    out = np.empty(T.shape[:-3] + (8, 4, 4))
+    out[..., 0, :, :] = np.eye(4)
+    for i in range(7):
+        out[..., i + 1, :, :] = out[..., i, :, :] @ T[..., i, :, :]
+    return out
+
+
+def leg_fk(q: np.ndarray, d3: float = _D3, d5: float = _D5) -> np.ndarray:
+    """Forward kinematics ``T_base_ankle`` (frame 7 in frame 0) of joint angles (..., 7)."""
+    T = dh_transforms(q, d3, d5)
+    out = T[..., 0, :, :]
+    for i in range(1, 7):
+        out = out @ T[..., i, :, :]
+    return out
+
+
+def inverse_rodrigues(a: np.ndarray, b: np.ndarray, n: np.ndarray) -> np.ndarray:
+    """The angle theta (rad) that rotates vector ``a`` into ``b`` about the unit axis ``n``.
+
+    The inverse of Euler's finite rotation formula
+    ``b = n (n.a)(1 - cos t) + a cos t + (n x a) sin t`` (appendix A), with both cosine and
+    sine divided by ``|n x a|^2`` as in chapter 2. ``n`` is normalised here. Where ``a`` is
+    parallel to ``n`` the angle is undefined and 0 is returned. Shapes (..., 3) -> (...).
+    """
+    a, b, n = (np.asarray(v, dtype=float) for v in (a, b, n))
+    for name, v in (("a", a), ("b", b), ("n", n)):
+        _check_finite(name, v)
+    n = n / np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), 1e-300)
+    na = np.sum(n * a, axis=-1)
+    nxa = np.cross(n, a)
+    den = np.sum(nxa * nxa, axis=-1)
+    cos_t = np.sum(a * b, axis=-1) - na * na
+    sin_t = np.sum(nxa * b, axis=-1)
+    degenerate = den <= SINGULAR_TOL**2
+    return np.where(degenerate, 0.0, np.arctan2(sin_t, cos_t))
+
+
+@dataclass(frozen=True)
+class LegIK:
+    """One batch of closed-form leg IK solutions with the thesis's diagnostics."""
+
+    q: np.ndarray
+    """Joint angles theta1..theta7 (..., 7), rad, wrapped to [-pi, pi]."""
+    p_elbow: np.ndarray
+    """The knee (elbow) point p_e in the leg's base frame (..., 3), m."""
+    p_ankle: np.ndarray
+    """The ankle point actually solved for (after any pull-back) in the base frame (..., 3), m."""
+    clamped: np.ndarray
+    """True where the target was out of reach and was pulled back into the workspace (...)."""
+    singular: np.ndarray
+    """(..., 3) booleans: shoulder (theta2), knee (theta4), wrist (theta6) within
+    ``SINGULAR_WARN`` of 0 or pi."""
+    singularity_margin: np.ndarray
+    """(..., 3) distance (rad) of theta2, theta4, theta6 from the nearest of 0 and pi."""
+
+
+def _singularity_margin(theta: np.ndarray) -> np.ndarray:
+    t = np.abs(np.mod(theta + np.pi, 2 * np.pi) - np.pi)  # |theta| in [0, pi]
+    return np.minimum(t, np.pi - t)
+
+
+def _wrap(x: np.ndarray) -> np.ndarray:
+    return np.mod(x + np.pi, 2 * np.pi) - np.pi
+
+
+def planar_elbow(p_ankle: np.ndarray, theta4: np.ndarray, d3: float = _D3, d5: float = _D5):
+    """The knee point p'_e (..., 3) of the planar solution (theta3 = 0) for an ankle point.
+
+    theta1' = atan2(p_y, p_x) puts the leg in the plane through z0 and the ankle (the
+    four-quadrant arctangent keeps it consistent along a trajectory), theta2' = phi - psi + pi/2.
+    """
+    p = np.asarray(p_ankle, dtype=float)
+    t1p = np.arctan2(p[..., 1], p[..., 0])
+    c1p, s1p = np.cos(t1p), np.sin(t1p)
+    # 1p'_a = A1p^T p with A1p = Rz(t1p) Rx(pi/2): u along the azimuth, w along z0.
+    u = c1p * p[..., 0] + s1p * p[..., 1]
+    phi = np.arctan2(p[..., 2], u)
+    psi = np.arctan2(d5 * np.sin(theta4), d3 + d5 * np.cos(theta4))
+    t2p = phi - psi + np.pi / 2
+    s2p = np.sin(t2p)
+    return d3 * np.stack([c1p * s2p, s1p * s2p, -np.cos(t2p)], axis=-1)
+
+
+def leg_ik_solve(
+    T_base_ankle: np.ndarray,
+    elbow: np.ndarray | float,
+    d3: float = _D3,
+    d5: float = _D5,
+    knee: np.ndarray | int = 1,
+) -> LegIK:
+    """Closed-form IK of the 7-DOF leg with task-space augmentation (the elbow angle).
+
+    ``T_base_ankle`` (..., 4, 4) is the ankle pose in the leg's base frame, ``elbow`` the
+    angle (rad) by which the planar knee is turned about the hip-to-ankle axis, ``knee`` the
+    sign of theta4 (+1 or -1). Follows appendix B: theta4 by the half-angle form, theta1' and
+    theta2' by the planar solution, the knee rotated by Euler's finite rotation formula,
+    theta1, theta2 from the knee point, theta3 by the inverse formula, theta5..7 by the
+    spherical wrist. Never NaN: singular and out-of-reach targets give a finite solution and a
+    flag (see :class:`LegIK`).
+    """
+    T = np.asarray(T_base_ankle, dtype=float)
+    if T.shape[-2:] != (4, 4):
+        raise ValueError(f"T_base_ankle must have shape (..., 4, 4), got {T.shape}")
+    _check_finite("T_base_ankle", T)
+    batch = T.shape[:-2]
+    theta_e = np.broadcast_to(np.asarray(elbow, dtype=float), batch)
+    _check_finite("elbow", theta_e)
+    knee = np.broadcast_to(np.asarray(knee), batch)
+    if not np.all(np.abs(knee) == 1):
+        raise ValueError("knee must be +1 or -1 (the sign of theta4)")
+    R = T[..., :3, :3]
+    p = T[..., :3, 3]
+
+    # Pull out-of-reach (or too close) targets back into the workspace, along the hip ray.
+    r = np.linalg.norm(p, axis=-1)
+    r_max = (d3 + d5) * (1.0 - REACH_MARGIN)
+    r_min = abs(d3 - d5) + (d3 + d5) * REACH_MARGIN
+    r_new = np.clip(r, r_min, r_max)
+    clamped = r_new != r
+    safe_dir = np.where((r > 0)[..., None], p / np.maximum(r, 1e-300)[..., None], [0.0, 0.0, -1.0])
+    p = np.where(clamped[..., None], safe_dir * r_new[..., None], p)
+    r = r_new
+    r2 = r * r
+
+    # theta4: the half-angle form of appendix B (the printed formula's denominator is wrong).
+    t4 = 2.0 * np.arctan2(
+        np.sqrt(np.maximum((d3 + d5) ** 2 - r2, 0.0)), np.sqrt(np.maximum(r2 - (d3 - d5) ** 2, 0.0))
+    )
+    t4 = t4 * knee
+    c4, s4 = np.cos(t4), np.sin(t4)
+
+    pe_p = planar_elbow(p, t4, d3, d5)
+
+    # Rotate the planar knee about the hip-to-ankle axis by the elbow angle (appendix B).
+    n = p / r[..., None]
+    ce, se = np.cos(theta_e), np.sin(theta_e)
+    n_pe = np.sum(n * pe_p, axis=-1)
+    pe = (
+        n * (n_pe * (1 - ce))[..., None]
+        + pe_p * ce[..., None]
+        + np.cross(n, pe_p) * se[..., None]
+    )
+
+    # theta1, theta2 from the knee point; shoulder singularity -> theta1 = 0.
+    rho = np.hypot(pe[..., 0], pe[..., 1])
+    t1 = np.where(rho > SINGULAR_TOL, np.arctan2(pe[..., 1], pe[..., 0]), 0.0)
+    t2 = np.arctan2(rho, -pe[..., 2])
+    c1, s1, c2, s2 = np.cos(t1), np.sin(t1), np.cos(t2), np.sin(t2)
+    x2 = np.stack([c1 * c2, s1 * c2, s2], axis=-1)
+    z2 = np.stack([c1 * s2, s1 * s2, -c2], axis=-1)
+
+    # theta3: the ankle with theta3 = 0 is p_e + d5 (s4 x2 + c4 z2); rotate it onto p_a about z2.
+    pea_p = d5 * (s4[..., None] * x2 + c4[..., None] * z2)
+    t3 = inverse_rodrigues(pea_p, p - pe, z2)  # knee singularity -> 0 inside
+
+    # Spherical wrist: W = (R0_4)^T R0_7.
+    q4 = np.stack([t1, t2, t3, t4], axis=-1)
+    T04 = dh_transforms(np.concatenate([q4, np.zeros(batch + (3,))], axis=-1), d3, d5)
+    R04 = T04[..., 0, :3, :3] @ T04[..., 1, :3, :3] @ T04[..., 2, :3, :3] @ T04[..., 3, :3, :3]
+    W = np.swapaxes(R04, -1, -2) @ R
+    w13, w23, w33 = W[..., 0, 2], W[..., 1, 2], W[..., 2, 2]
+    rho6 = np.hypot(w13, w23)
+    regular = rho6 > SINGULAR_TOL
+    t5 = np.where(regular, np.arctan2(w23, w13), 0.0)
+    c5, s5 = np.cos(t5), np.sin(t5)
+    t6 = np.arctan2(w13 * c5 + w23 * s5, w33)
+    t7 = np.arctan2(-W[..., 0, 0] * s5 + W[..., 1, 0] * c5, -W[..., 0, 1] * s5 + W[..., 1, 1] * c5)
+    # Wrist singularity (theta6 = 0 or pi): theta7 = 0 and theta5 takes the whole twist.
+    up = w33 > 0
+    t5_sing = np.where(up, np.arctan2(W[..., 1, 0], W[..., 0, 0]),
+                       np.arctan2(-W[..., 1, 0], -W[..., 0, 0]))
+    t5 = np.where(regular, t5, t5_sing)
+    t6 = np.where(regular, t6, np.where(up, 0.0, np.pi))
+    t7 = np.where(regular, t7, 0.0)
+
+    q = _wrap(np.stack([t1, t2, t3, t4, t5, t6, t7], axis=-1))
+    margin = _singularity_margin(q[..., [1, 3, 5]])
+    return LegIK(
+        q=q,
+        p_elbow=pe,
+        p_ankle=p,
+        clamped=clamped,
+        singular=margin < SINGULAR_WARN,
+        singularity_margin=margin,
+    )
+
+
+def leg_ik(
+    T_base_ankle: np.ndarray,
+    elbow: np.ndarray | float,
+    d3: float = _D3,
+    d5: float = _D5,
+    knee: np.ndarray | int = 1,
+) -> np.ndarray:
+    """Joint angles (..., 7) of :func:`leg_ik_solve` (without its diagnostics)."""
+    return leg_ik_solve(T_base_ankle, elbow, d3, d5, knee).q
+
+
+def elbow_angle(q: np.ndarray, d3: float = _D3, d5: float = _D5) -> np.ndarray:
+    """The elbow angle theta_e (...) that :func:`leg_ik` needs to reproduce joint angles q.
+
+    The inverse of Euler's finite rotation formula applied to the planar knee and the actual
+    knee about the hip-to-ankle axis (the thesis's way of reading a pose's elbow angles).
+    The knee sign is that of theta4.
+    """
+    q = np.asarray(q, dtype=float)
+    p_a = leg_fk(q, d3, d5)[..., :3, 3]
+    pe_p = planar_elbow(p_a, q[..., 3], d3, d5)
+    return inverse_rodrigues(pe_p, elbow_point(q, d3), p_a)
+
+
+def elbow_point(q: np.ndarray, d3: float = _D3) -> np.ndarray:
+    """The knee point p_e = d3 z2 in the base frame for joint angles (..., 7), m."""
+    q = np.asarray(q, dtype=float)
+    c1, s1, c2, s2 = np.cos(q[..., 0]), np.sin(q[..., 0]), np.cos(q[..., 1]), np.sin(q[..., 1])
+    return d3 * np.stack([c1 * s2, s1 * s2, -c2], axis=-1)
+
+
+@dataclass(frozen=True)
+class KneeState:
+    """What the knee-consistency check remembers of one leg between calls (appendix B)."""
+
+    normal: np.ndarray
+    """The last non-degenerate leg-plane normal p_e x p_a of the corrected solution, base
+    frame (3,), m^2; zeros before the first solve."""
+    flipped: bool = False
+    """Whether pi was added to the requested elbow angle in the last solve."""
+
+    @staticmethod
+    def initial() -> KneeState:
+        """The state before any solve: the first solution is taken as it comes."""
+        return KneeState(normal=np.zeros(3))
+
+
+def knee_flips(normals: np.ndarray, reference: np.ndarray, eps: float) -> np.ndarray:
+    """Which steps of a trajectory need pi added to the elbow angle (T,) booleans.
+
+    ``normals`` (T, 3) are the raw leg-plane normals p_e x p_a, ``reference`` the corrected
+    normal before the first step (zeros: none). A step flips when its raw normal points
+    against the corrected normal of the last non-degenerate step; degenerate steps (a straight
+    leg, norm <= eps) carry the previous decision.
+    """
+    ok = np.linalg.norm(normals, axis=-1) > eps
+    idx = np.flatnonzero(ok)
+    flip = np.zeros(len(normals), dtype=bool)
+    if len(idx) == 0:
+        return flip
+    n = normals[idx]
+    x = np.empty(len(idx), dtype=bool)
+    x[0] = np.dot(n[0], reference) < 0
+    x[1:] = np.sum(n[1:] * n[:-1], axis=-1) < 0
+    c = np.cumsum(x) % 2 == 1
+    # Forward-fill the decisions onto the degenerate steps after each non-degenerate one.
+    last = np.maximum.accumulate(np.where(ok, np.arange(len(normals)), -1))
+    pos = np.searchsorted(idx, last[last >= 0])
+    flip[last >= 0] = c[pos]
+    return flip
+
+
+def leg_ik_tracked(
+    T_base_ankle: np.ndarray,
+    elbow: np.ndarray | float,
+    state: KneeState,
+    d3: float = _D3,
+    d5: float = _D5,
+    knee: int = 1,
+) -> tuple[LegIK, KneeState]:
+    """Leg IK along a trajectory (axis 0 is time) keeping the knee configuration consistent.
+
+    The thesis's check: if ``(p_e,old x p_a,old) . (p_e x p_a) < 0`` then pi is added to the
+    elbow angle. Adding pi turns the knee half a turn about the hip-to-ankle axis and so
+    exactly negates the normal, hence the corrections along a trajectory are a running parity
+    of sign changes between consecutive raw solutions, computed here without a Python loop.
+    Returns the corrected solutions (T, ...) and the state to pass to the next call.
+    """
+    T = np.asarray(T_base_ankle, dtype=float)
+    if T.ndim != 3:
+        raise ValueError(f"T_base_ankle must be a trajectory of shape (T, 4, 4), got {T.shape}")
+    elbow = np.broadcast_to(np.asarray(elbow, dtype=float), T.shape[:1])
+    raw = leg_ik_solve(T, elbow, d3, d5, knee)
+    flip = knee_flips(np.cross(raw.p_elbow, raw.p_ankle), state.normal, 1e-9 * (d3 + d5) ** 2)
+    sol = leg_ik_solve(T, elbow + np.pi * flip, d3, d5, knee) if flip.any() else raw
+    final_normals = np.cross(sol.p_elbow, sol.p_ankle)
+    good = np.flatnonzero(np.linalg.norm(final_normals, axis=-1) > 1e-9 * (d3 + d5) ** 2)
+    new_normal = final_normals[good[-1]] if len(good) else state.normal
+    return sol, KneeState(normal=np.array(new_normal), flipped=bool(flip[-1]))
