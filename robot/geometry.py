@@ -103,16 +103,9 @@ class RobotGeometry:
     """Hip mounting angle below the body's x-y plane, rad (thesis: 45 degrees)."""
     servo: ServoSpec = field(default_factory=ServoSpec)
     """The servo class of all 28 joints."""
-    links: tuple[LinkSpec, ...] = (
-        LinkSpec(0.15, "box", (0.045, 0.035, 0.05), (0.0, 0.0, 0.0)),
-        LinkSpec(0.15, "box", (0.035, 0.05, 0.045), (0.0, 0.0, 0.0)),
-        LinkSpec(0.20, "cylinder", (0.018, 0.230), (0.0, 0.0, 0.115)),
-        LinkSpec(0.15, "box", (0.045, 0.035, 0.05), (0.0, 0.0, 0.0)),
-        LinkSpec(0.20, "cylinder", (0.016, 0.230), (0.0, 0.0, 0.115)),
-        LinkSpec(0.15, "box", (0.035, 0.045, 0.05), (0.0, 0.0, 0.0)),
-        LinkSpec(0.05, "box", (0.06, 0.04, 0.04), (0.0, 0.0, 0.0)),
-    )
-    """Links 1..7 of each leg (link i moves with joint i and carries servo i+1)."""
+    link_masses: tuple[float, ...] = (0.15, 0.15, 0.20, 0.15, 0.20, 0.15, 0.05)
+    """Masses of links 1..7 of each leg, kg: link i moves with joint i and carries servo i+1
+    (126 g) with its bracket; links 3 and 5 add the thigh and shank tubes, link 7 is the foot."""
     joint_lower: tuple[float, ...] = tuple(np.deg2rad([-180, -165, -180, -150, -180, -165, -180]))
     """Lower joint limits theta1..theta7, rad (360 degree servos; knee folds to 150 degrees)."""
     joint_upper: tuple[float, ...] = tuple(np.deg2rad([180, 165, 180, 150, 180, 165, 180]))
@@ -121,9 +114,24 @@ class RobotGeometry:
     """Sign of theta4 per leg (FL, FR, HL, HR): front knees bend back, hind knees forward."""
 
     @property
+    def links(self) -> tuple[LinkSpec, ...]:
+        """Mass and primitive shape of links 1..7 (servo boxes, thigh and shank tubes, foot)."""
+        m = self.link_masses
+        return (
+            LinkSpec(m[0], "box", (0.045, 0.035, 0.05), (0.0, 0.0, 0.0)),
+            LinkSpec(m[1], "box", (0.035, 0.05, 0.045), (0.0, 0.0, 0.0)),
+            LinkSpec(m[2], "cylinder", (0.018, self.d3), (0.0, 0.0, self.d3 / 2)),
+            LinkSpec(m[3], "box", (0.045, 0.035, 0.05), (0.0, 0.0, 0.0)),
+            LinkSpec(m[4], "cylinder", (0.016, self.d5), (0.0, 0.0, self.d5 / 2)),
+            LinkSpec(m[5], "box", (0.035, 0.045, 0.05), (0.0, 0.0, 0.0)),
+            # Frame 7's -y axis is the foot's up axis: the foot block spans ankle to sole.
+            LinkSpec(m[6], "box", (0.08, self.sole, 0.05), (0.0, self.sole / 2, 0.0)),
+        )
+
+    @property
     def leg_mass(self) -> float:
         """Mass of one leg, kg."""
-        return float(sum(link.mass for link in self.links))
+        return float(sum(self.link_masses))
 
     @property
     def total_mass(self) -> float:
