@@ -83,8 +83,19 @@ def leg_fk(q: np.ndarray, d3: float = _D3, d5: float = _D5) -> np.ndarray:
     return out
 
 
+def _inverse_rodrigues_unit(a, b, n):
+    """inverse_rodrigues on component triples (x, y, z) with a unit axis n."""
+    na = n[0] * a[0] + n[1] * a[1] + n[2] * a[2]
+    cx, cy, cz = n[1] * a[2] - n[2] * a[1], n[2] * a[0] - n[0] * a[2], n[0] * a[1] - n[1] * a[0]
+    den = cx * cx + cy * cy + cz * cz  # |n x a|^2, the divisor appendix A's sine lacks
+    cos_t = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] - na * na
+    sin_t = cx * b[0] + cy * b[1] + cz * b[2]
+    # both are over den; atan2 needs them on the same scale, not the division itself
+    return np.where(den <= SINGULAR_TOL**2, 0.0, np.arctan2(sin_t, cos_t))
+
+
 def inverse_rodrigues(a: np.ndarray, b: np.ndarray, n: np.ndarray) -> np.ndarray:
-    """The angle theta (rad) that rotates vector ``a`` into ``b`` about the unit axis ``n``.
+    """The angle theta (rad) that rotates vector ``a`` into ``b`` about the axis ``n``.
 
     The inverse of Euler's finite rotation formula
     ``b = n (n.a)(1 - cos t) + a cos t + (n x a) sin t`` (appendix A), with both cosine and
@@ -95,13 +106,9 @@ def inverse_rodrigues(a: np.ndarray, b: np.ndarray, n: np.ndarray) -> np.ndarray
     for name, v in (("a", a), ("b", b), ("n", n)):
         _check_finite(name, v)
     n = n / np.maximum(np.linalg.norm(n, axis=-1, keepdims=True), 1e-300)
-    na = np.sum(n * a, axis=-1)
-    nxa = np.cross(n, a)
-    den = np.sum(nxa * nxa, axis=-1)
-    cos_t = np.sum(a * b, axis=-1) - na * na
-    sin_t = np.sum(nxa * b, axis=-1)
-    degenerate = den <= SINGULAR_TOL**2
-    return np.where(degenerate, 0.0, np.arctan2(sin_t, cos_t))
+    return _inverse_rodrigues_unit(
+        np.moveaxis(a, -1, 0), np.moveaxis(b, -1, 0), np.moveaxis(n, -1, 0)
+    )
 
 
 @dataclass(frozen=True)
@@ -124,12 +131,8 @@ class LegIK:
 
 
 def _singularity_margin(theta: np.ndarray) -> np.ndarray:
-    t = np.abs(np.mod(theta + np.pi, 2 * np.pi) - np.pi)  # |theta| in [0, pi]
+    t = np.abs(theta)  # theta in [-pi, pi]
     return np.minimum(t, np.pi - t)
-
-
-def _wrap(x: np.ndarray) -> np.ndarray:
-    return np.mod(x + np.pi, 2 * np.pi) - np.pi
 
 
 def planar_elbow(p_ankle: np.ndarray, theta4: np.ndarray, d3: float = _D3, d5: float = _D5):
@@ -177,18 +180,19 @@ def leg_ik_solve(
     knee = np.broadcast_to(np.asarray(knee), batch)
     if not np.all(np.abs(knee) == 1):
         raise ValueError("knee must be +1 or -1 (the sign of theta4)")
-    R = T[..., :3, :3]
-    p = T[..., :3, 3]
+    px, py, pz = (T[..., i, 3].copy() for i in range(3))
 
     # Pull out-of-reach (or too close) targets back into the workspace, along the hip ray.
-    r = np.linalg.norm(p, axis=-1)
+    r = np.sqrt(px * px + py * py + pz * pz)
     r_max = (d3 + d5) * (1.0 - REACH_MARGIN)
     r_min = abs(d3 - d5) + (d3 + d5) * REACH_MARGIN
     r_new = np.clip(r, r_min, r_max)
     clamped = r_new != r
-    safe_dir = np.where((r > 0)[..., None], p / np.maximum(r, 1e-300)[..., None], [0.0, 0.0, -1.0])
-    p = np.where(clamped[..., None], safe_dir * r_new[..., None], p)
-    r = r_new
+    if clamped.any():
+        scale = np.where(r > 0, r_new / np.maximum(r, 1e-300), 0.0)
+        px, py = px * scale, py * scale
+        pz = np.where(r > 0, pz * scale, -r_new)  # a target at the hip: straight down z0
+        r = r_new
     r2 = r * r
 
     # theta4: the half-angle form of appendix B (the printed formula's denominator is wrong).
@@ -198,56 +202,79 @@ def leg_ik_solve(
     t4 = t4 * knee
     c4, s4 = np.cos(t4), np.sin(t4)
 
-    pe_p = planar_elbow(p, t4, d3, d5)
+    # Planar solution (theta3 = 0): theta1' = atan2(p_y, p_x), theta2' = phi - psi + pi/2.
+    rho_p = np.hypot(px, py)
+    on_axis = rho_p <= 0.0
+    c1p = np.where(on_axis, 1.0, px / np.where(on_axis, 1.0, rho_p))
+    s1p = np.where(on_axis, 0.0, py / np.where(on_axis, 1.0, rho_p))
+    phi = np.arctan2(pz, rho_p)
+    psi = np.arctan2(d5 * s4, d3 + d5 * c4)
+    t2p = phi - psi + np.pi / 2
+    s2p, c2p = np.sin(t2p), np.cos(t2p)
+    ex, ey, ez = d3 * c1p * s2p, d3 * s1p * s2p, -d3 * c2p  # p'_e
 
     # Rotate the planar knee about the hip-to-ankle axis by the elbow angle (appendix B).
-    n = p / r[..., None]
+    nx, ny, nz = px / r, py / r, pz / r
     ce, se = np.cos(theta_e), np.sin(theta_e)
-    n_pe = np.sum(n * pe_p, axis=-1)
-    pe = (
-        n * (n_pe * (1 - ce))[..., None]
-        + pe_p * ce[..., None]
-        + np.cross(n, pe_p) * se[..., None]
-    )
+    k = (nx * ex + ny * ey + nz * ez) * (1 - ce)
+    pex = nx * k + ex * ce + (ny * ez - nz * ey) * se
+    pey = ny * k + ey * ce + (nz * ex - nx * ez) * se
+    pez = nz * k + ez * ce + (nx * ey - ny * ex) * se
 
     # theta1, theta2 from the knee point; shoulder singularity -> theta1 = 0.
-    rho = np.hypot(pe[..., 0], pe[..., 1])
-    t1 = np.where(rho > SINGULAR_TOL, np.arctan2(pe[..., 1], pe[..., 0]), 0.0)
-    t2 = np.arctan2(rho, -pe[..., 2])
-    c1, s1, c2, s2 = np.cos(t1), np.sin(t1), np.cos(t2), np.sin(t2)
-    x2 = np.stack([c1 * c2, s1 * c2, s2], axis=-1)
-    z2 = np.stack([c1 * s2, s1 * s2, -c2], axis=-1)
+    rho = np.hypot(pex, pey)
+    ok = rho > SINGULAR_TOL
+    t1 = np.where(ok, np.arctan2(pey, pex), 0.0)
+    c1 = np.where(ok, pex / np.where(ok, rho, 1.0), 1.0)
+    s1 = np.where(ok, pey / np.where(ok, rho, 1.0), 0.0)
+    t2 = np.arctan2(rho, -pez)
+    le = np.hypot(rho, pez)
+    s2, c2 = rho / le, -pez / le
+    x2 = (c1 * c2, s1 * c2, s2)
+    y2 = (s1, -c1, 0.0)
+    z2 = (c1 * s2, s1 * s2, -c2)
 
-    # theta3: the ankle with theta3 = 0 is p_e + d5 (s4 x2 + c4 z2); rotate it onto p_a about z2.
-    pea_p = d5 * (s4[..., None] * x2 + c4[..., None] * z2)
-    t3 = inverse_rodrigues(pea_p, p - pe, z2)  # knee singularity -> 0 inside
+    # theta3: the ankle with theta3 = 0 is p_e + d5 (s4 x2 + c4 z2); the inverse of Euler's
+    # formula turns it onto p_a about z2 (knee singularity -> 0).
+    a = tuple(d5 * (s4 * x2[i] + c4 * z2[i]) for i in range(3))
+    t3 = _inverse_rodrigues_unit(a, (px - pex, py - pey, pz - pez), z2)
+    c3, s3 = np.cos(t3), np.sin(t3)
 
-    # Spherical wrist: W = (R0_4)^T R0_7.
-    q4 = np.stack([t1, t2, t3, t4], axis=-1)
-    T04 = dh_transforms(np.concatenate([q4, np.zeros(batch + (3,))], axis=-1), d3, d5)
-    R04 = T04[..., 0, :3, :3] @ T04[..., 1, :3, :3] @ T04[..., 2, :3, :3] @ T04[..., 3, :3, :3]
-    W = np.swapaxes(R04, -1, -2) @ R
-    w13, w23, w33 = W[..., 0, 2], W[..., 1, 2], W[..., 2, 2]
+    # Frames 3 and 4 from frame 2: x3 = c3 x2 + s3 y2, y3 = -z2, z3 = -s3 x2 + c3 y2,
+    # x4 = c4 x3 + s4 y3, y4 = z3, z4 = s4 x3 - c4 y3.
+    x3 = tuple(c3 * x2[i] + s3 * y2[i] for i in range(3))
+    y4 = tuple(-s3 * x2[i] + c3 * y2[i] for i in range(3))
+    x4 = tuple(c4 * x3[i] - s4 * z2[i] for i in range(3))
+    z4 = tuple(s4 * x3[i] + c4 * z2[i] for i in range(3))
+
+    # Spherical wrist: W = (R0_4)^T R0_7, W[i, j] = axis_i(frame 4) . column_j(R0_7).
+    def w(axis, j):
+        return axis[0] * T[..., 0, j] + axis[1] * T[..., 1, j] + axis[2] * T[..., 2, j]
+
+    w13, w23, w33 = w(x4, 2), w(y4, 2), w(z4, 2)
+    w11, w21, w12, w22 = w(x4, 0), w(y4, 0), w(x4, 1), w(y4, 1)
     rho6 = np.hypot(w13, w23)
     regular = rho6 > SINGULAR_TOL
-    t5 = np.where(regular, np.arctan2(w23, w13), 0.0)
-    c5, s5 = np.cos(t5), np.sin(t5)
+    t5 = np.arctan2(w23, w13)
+    c5 = np.where(regular, w13 / np.where(regular, rho6, 1.0), 1.0)
+    s5 = np.where(regular, w23 / np.where(regular, rho6, 1.0), 0.0)
     t6 = np.arctan2(w13 * c5 + w23 * s5, w33)
-    t7 = np.arctan2(-W[..., 0, 0] * s5 + W[..., 1, 0] * c5, -W[..., 0, 1] * s5 + W[..., 1, 1] * c5)
-    # Wrist singularity (theta6 = 0 or pi): theta7 = 0 and theta5 takes the whole twist.
-    up = w33 > 0
-    t5_sing = np.where(up, np.arctan2(W[..., 1, 0], W[..., 0, 0]),
-                       np.arctan2(-W[..., 1, 0], -W[..., 0, 0]))
-    t5 = np.where(regular, t5, t5_sing)
-    t6 = np.where(regular, t6, np.where(up, 0.0, np.pi))
-    t7 = np.where(regular, t7, 0.0)
+    t7 = np.arctan2(-w11 * s5 + w21 * c5, -w12 * s5 + w22 * c5)
+    if not regular.all():
+        # Wrist singularity (theta6 = 0 or pi): theta7 = 0, theta5 takes the whole twist.
+        up = w33 > 0
+        t5_sing = np.where(up, np.arctan2(w21, w11), np.arctan2(-w21, -w11))
+        t5 = np.where(regular, t5, t5_sing)
+        t6 = np.where(regular, t6, np.where(up, 0.0, np.pi))
+        t7 = np.where(regular, t7, 0.0)
 
-    q = _wrap(np.stack([t1, t2, t3, t4, t5, t6, t7], axis=-1))
-    margin = _singularity_margin(q[..., [1, 3, 5]])
+    # Every angle comes from atan2 (theta4 from 2 atan2 of non-negatives): all in [-pi, pi].
+    q = np.stack(np.broadcast_arrays(t1, t2, t3, t4, t5, t6, t7), axis=-1)
+    margin = np.stack([_singularity_margin(t) for t in (t2, t4, t6)], axis=-1)
     return LegIK(
         q=q,
-        p_elbow=pe,
-        p_ankle=p,
+        p_elbow=np.stack([pex, pey, pez], axis=-1),
+        p_ankle=np.stack([px, py, pz], axis=-1),
         clamped=clamped,
         singular=margin < SINGULAR_WARN,
         singularity_margin=margin,
