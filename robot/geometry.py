@@ -159,7 +159,9 @@ class RobotGeometry:
         the left ones: ``R_right = MIRROR_Y @ R_left @ DH_FLIP_X``.
         """
         _check_leg(leg)
-        R = rot_x(-self.mount_angle)
+        # The -90 degree turn about z0 puts theta1 near +90 degrees on all four legs in the
+        # neutral pose, far from the +-180 degree stops (the mirror maps theta1 to pi - theta1).
+        R = rot_x(-self.mount_angle) @ rot_z(-np.pi / 2)
         if leg[0] == "F":
             R = rot_z(np.pi) @ R
         if leg[1] == "R":

@@ -40,7 +40,7 @@
   <joint name="FL_j1" type="revolute">
     <parent link="body"/>
     <child link="FL_link1"/>
-    <origin xyz="0.175 0.125 0" rpy="-0.7853981633974483 0 3.141592653589793"/>
+    <origin xyz="0.175 0.125 0" rpy="-6.123233995736765e-17 -0.7853981633974483 1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
   </joint>
@@ -207,7 +207,7 @@
   <joint name="FR_j1" type="revolute">
     <parent link="body"/>
     <child link="FR_link1"/>
-    <origin xyz="0.175 -0.125 0" rpy="-0.7853981633974483 0 1.2246467991473532e-16"/>
+    <origin xyz="0.175 -0.125 0" rpy="-6.123233995736765e-17 0.7853981633974483 1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
   </joint>
@@ -374,7 +374,7 @@
   <joint name="HL_j1" type="revolute">
     <parent link="body"/>
     <child link="HL_link1"/>
-    <origin xyz="-0.175 0.125 0" rpy="-0.7853981633974483 0 0"/>
+    <origin xyz="-0.175 0.125 0" rpy="-6.123233995736765e-17 -0.7853981633974483 -1.5707963267948966"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
   </joint>
@@ -541,7 +541,7 @@
   <joint name="HR_j1" type="revolute">
     <parent link="body"/>
     <child link="HR_link1"/>
-    <origin xyz="-0.175 -0.125 0" rpy="-0.7853981633974483 0 3.141592653589793"/>
+    <origin xyz="-0.175 -0.125 0" rpy="-6.123233995736765e-17 0.7853981633974483 -1.5707963267948968"/>
     <axis xyz="0 0 1"/>
     <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
   </joint>

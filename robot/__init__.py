@@ -1,0 +1,60 @@
+"""emogait's computational core: geometry, kinematics, poses, gait, dynamics and balance.
+
+Pure computation on numpy and Pinocchio; never imports viser. Units: metres, radians,
+kilograms, seconds in the API; pose files use millimetres (their keys say so).
+"""
+
+from robot.body import (
+    RobotFK,
+    RobotIK,
+    base_ankle_to_body_foot,
+    body_foot_to_base_ankle,
+    robot_fk,
+    robot_foot_pose,
+    robot_ik,
+    robot_ik_tracked,
+)
+from robot.geometry import DEFAULT_GEOMETRY, LEGS, SWING_ORDER, RobotGeometry, ServoSpec
+from robot.kinematics import (
+    KneeState,
+    LegIK,
+    elbow_angle,
+    inverse_rodrigues,
+    leg_fk,
+    leg_ik,
+    leg_ik_solve,
+    leg_ik_tracked,
+)
+from robot.pose import FootTargets, LegDeviation, Pose, PoseError
+from robot.urdf import urdf_path, urdf_string, write_urdf
+
+__all__ = [
+    "DEFAULT_GEOMETRY",
+    "LEGS",
+    "SWING_ORDER",
+    "FootTargets",
+    "KneeState",
+    "LegDeviation",
+    "LegIK",
+    "Pose",
+    "PoseError",
+    "RobotFK",
+    "RobotGeometry",
+    "RobotIK",
+    "ServoSpec",
+    "base_ankle_to_body_foot",
+    "body_foot_to_base_ankle",
+    "elbow_angle",
+    "inverse_rodrigues",
+    "leg_fk",
+    "leg_ik",
+    "leg_ik_solve",
+    "leg_ik_tracked",
+    "robot_fk",
+    "robot_foot_pose",
+    "robot_ik",
+    "robot_ik_tracked",
+    "urdf_path",
+    "urdf_string",
+    "write_urdf",
+]
