@@ -1,0 +1,406 @@
+"""A pose walked: the crawl, the IK with knee tracking, dynamics, balance and the shrinking.
+
+:func:`simulate` runs a pose's gait over a time span and returns everything a researcher (or
+the physical robot) needs; :func:`max_stable_scale` is the thesis's emotional-overlay rule
+(reduce the pose's deviation along its own direction until the gait runs stable).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from robot.balance import BalanceSettings, balance_step, polygon_margin, support_geometry
+from robot.body import robot_ik_tracked
+from robot.dynamics import (
+    GRAVITY,
+    DynamicsModel,
+    centre_of_pressure,
+    com_body,
+    contact_weights,
+    dynamics_model,
+    joint_torques,
+    leg_base_wrenches,
+)
+from robot.gait import NEUTRAL_CYCLE_S, SWING_TIMINGS, CrawlPlan, crawl, time_grid
+from robot.geometry import DEFAULT_GEOMETRY, LEGS, RobotGeometry
+from robot.pose import FootTargets, Pose
+from robot.transforms import matrix_to_rpy
+
+COP_MODELS = ("thesis", "full")
+"""Centre-of-pressure models: the thesis's (static plus the swing leg's Newton-Euler
+wrench) and the full one (every leg's motion and the body's balance-shift acceleration)."""
+
+
+@dataclass(frozen=True)
+class GaitSettings:
+    """How a gait is run and judged."""
+
+    seconds: float = 10.0
+    """Time span, s."""
+    rate_hz: float = 100.0
+    """Sample rate, Hz."""
+    neutral_cycle_s: float = NEUTRAL_CYCLE_S
+    """Cycle period at speed factor 1, s."""
+    swing_timing: str = "cycloid"
+    """How the swing foot moves along its half sine (robot.gait.SWING_TIMINGS)."""
+    balance: bool = True
+    """Apply the balance correction (body shift); off: the bare CPG."""
+    balance_settings: BalanceSettings = field(default_factory=BalanceSettings)
+    """How the correction moves the body."""
+    cop_model: str = "thesis"
+    """One of COP_MODELS."""
+    torques: bool = True
+    """Compute joint torques of all four legs."""
+    torque_limits_count: bool = False
+    """Count a joint torque above its limit as unstable (for the shrinking rule)."""
+
+    def __post_init__(self) -> None:
+        if self.cop_model not in COP_MODELS:
+            raise ValueError(f"cop_model must be one of {COP_MODELS}, got {self.cop_model!r}")
+        time_grid(self.seconds, self.rate_hz)  # validates both
+        if self.swing_timing not in SWING_TIMINGS:
+            raise ValueError(f"swing_timing must be one of {SWING_TIMINGS}, "
+                             f"got {self.swing_timing!r}")
+        if not (self.neutral_cycle_s > 0 and np.isfinite(self.neutral_cycle_s)):
+            raise ValueError("neutral_cycle_s must be a positive number of seconds")
+
+
+@dataclass(frozen=True)
+class GaitResult:
+    """One run of a gait: per-sample arrays (leading axis time) and the verdict."""
+
+    pose_name: str
+    """Name of the pose walked."""
+    pose_hash: str
+    """Content hash of the pose as authored (before scaling)."""
+    scale: float
+    """Pose scale in force (0 neutral, 1 as authored)."""
+    time: np.ndarray
+    """(N,) s."""
+    p_world_body: np.ndarray
+    """(N, 3) body origin in the world (ground z = 0), balance shift included, m."""
+    rpy_world_body: np.ndarray
+    """(3,) constant body orientation (roll, pitch, yaw), rad."""
+    p_world_foot: np.ndarray
+    """(N, 4, 3) foot (sole) targets, m."""
+    p_body_foot: np.ndarray
+    """(N, 4, 3) foot targets in the body frame, m."""
+    q: np.ndarray
+    """(N, 4, 7) joint angles, rad, continuous in time (unwrapped)."""
+    swing_leg: np.ndarray
+    """(N,) index into LEGS of the swing leg."""
+    in_stance: np.ndarray
+    """(N, 4) foot on the ground."""
+    support: np.ndarray
+    """(N, 3, 2) support triangle (stance feet, counter-clockwise), m."""
+    buffered: np.ndarray
+    """(N, 3, 2) the buffered support triangle, m."""
+    com_xy: np.ndarray
+    """(N, 2) static centre of pressure (centre of mass on the ground), m."""
+    cop: np.ndarray
+    """(N, 2) centre of pressure, m."""
+    margin: np.ndarray
+    """(N,) distance of the centre of pressure inside the support triangle (< 0: outside), m."""
+    shift: np.ndarray
+    """(N, 2) balance shift of the body, m."""
+    clamped: np.ndarray
+    """(N, 4) foot target out of reach (pulled back by the IK)."""
+    within_limits: np.ndarray
+    """(N, 4, 7) joint angle within its limits."""
+    singularity_margin: np.ndarray
+    """(N, 4, 3) theta2, theta4, theta6 distance from 0 and pi, rad."""
+    torque: np.ndarray | None
+    """(N, 4, 7) joint torques, N m (None if not computed)."""
+    torque_ratio: np.ndarray | None
+    """(N, 4, 7) |torque| / limit."""
+    cycle_s: float
+    """Cycle period, s."""
+    velocity: float
+    """Body velocity along world x, m/s."""
+    step_length: float
+    """Step length, m."""
+    step_height: np.ndarray
+    """(4,) step height per leg, m."""
+    stable: bool
+    """Balanced (centre of pressure always inside), reachable, within limits (and torque
+    limits, if the settings count them)."""
+    problems: tuple[str, ...]
+    """Readable reasons for ``stable`` being False."""
+
+    @property
+    def min_margin(self) -> float:
+        """Smallest stability margin over the run, m."""
+        return float(self.margin.min())
+
+    @property
+    def peak_torque_ratio(self) -> float:
+        """Largest |torque| / limit over the run and the joints (nan without torques)."""
+        return float(self.torque_ratio.max()) if self.torque_ratio is not None else float("nan")
+
+
+def _unwrap_time(q: np.ndarray) -> np.ndarray:
+    return np.unwrap(q, axis=0)
+
+
+def _derivatives(q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    v = np.gradient(q, dt, axis=0, edge_order=2)
+    a = np.gradient(v, dt, axis=0, edge_order=2)
+    return v, a
+
+
+@dataclass(frozen=True)
+class _Pass:
+    """One kinematic and dynamic evaluation of a plan under a body shift."""
+
+    p_world_body: np.ndarray
+    p_body_foot: np.ndarray
+    q: np.ndarray
+    v: np.ndarray
+    a: np.ndarray
+    ik: object
+    com_world: np.ndarray
+    wrench: np.ndarray | None
+
+
+def _kinematics(plan, targets, shift, dm, geometry, dyn_from: _Pass | None = None) -> _Pass:
+    """IK (with knee tracking) and centre of mass under a body shift (N, 2). Joint rates come
+    from the shifted motion itself, or from ``dyn_from`` (the thesis: the balance shift is
+    quasi-static and the CPG's own motion carries the dynamics)."""
+    R = plan.posture.R_world_body
+    p_body = plan.p_world_body.copy()
+    p_body[:, :2] += shift
+    p_body_foot = (plan.p_world_foot - p_body[:, None, :]) @ R  # R^T (p_W - p_B)
+    n = len(plan.time)
+    rpy = np.broadcast_to(targets.foot_euler_rad, (n, 4, 3))
+    elbow = np.broadcast_to(targets.elbow_rad, (n, 4))
+    ik, _ = robot_ik_tracked(p_body_foot, rpy, elbow, None, geometry)
+    q = _unwrap_time(ik.q)
+    if dyn_from is None:
+        v, a = _derivatives(q, float(plan.time[1] - plan.time[0]))
+    else:
+        v, a = dyn_from.v, dyn_from.a
+    com_w = p_body + com_body(dm, q) @ R.T
+    return _Pass(p_body, p_body_foot, q, v, a, ik, com_w, None)
+
+
+def _with_wrench(ev: _Pass, plan, shift, dm, cop_model) -> _Pass:
+    """Add the dynamic wrench the ground must supply (body frame, about the body origin)."""
+    n = len(plan.time)
+    if cop_model == "thesis":
+        legs = np.zeros((n, 4), dtype=bool)
+        legs[np.arange(n), plan.swing_leg] = True
+    else:
+        legs = np.ones((n, 4), dtype=bool)
+    wrench = leg_base_wrenches(dm, ev.q, ev.v, ev.a, legs)
+    if cop_model == "full":
+        R = plan.posture.R_world_body
+        a_shift = np.zeros((n, 3))
+        a_shift[:, :2] = _derivatives(shift, float(plan.time[1] - plan.time[0]))[1]
+        F = dm.total_mass * a_shift @ R  # world -> body axes
+        wrench[:, :3] += F
+        wrench[:, 3:] += np.cross((ev.com_world - ev.p_world_body) @ R, F)
+    return replace(ev, wrench=wrench)
+
+
+def _cop(ev: _Pass, plan, dm) -> np.ndarray:
+    return centre_of_pressure(ev.com_world, dm.total_mass, plan.posture.R_world_body,
+                              ev.p_world_body, ev.wrench)
+
+
+def _smooth_shift(shift: np.ndarray, dt: float, time_constant: float) -> np.ndarray:
+    """A critically damped second-order follower of the commanded shift: a body the
+    actuators can move (continuous velocity), for the full centre-of-pressure model."""
+    out = np.empty_like(shift)
+    x = shift[0].copy()
+    v = np.zeros(2)
+    w = 1.0 / time_constant
+    for k in range(len(shift)):
+        acc = w * w * (shift[k] - x) - 2.0 * w * v
+        v = v + acc * dt
+        x = x + v * dt
+        out[k] = x
+    return out
+
+
+def _balance_shift(
+    plan: CrawlPlan, cop0: np.ndarray, kappa: np.ndarray, support, settings: BalanceSettings
+) -> np.ndarray:
+    """Run the correction along the plan on the linearised centre of pressure."""
+    n = len(plan.time)
+    dt = float(plan.time[1] - plan.time[0])
+    shift = np.zeros((n, 2))
+    s = np.zeros(2)
+    for k in range(n):
+        cop = cop0[k] + kappa[k] * s
+        s = balance_step(s, cop, kappa[k], support.triangle[k], support.line_point[k],
+                         support.line_normal[k], dt, settings)
+        shift[k] = s
+    return shift
+
+
+def simulate(
+    pose: Pose,
+    settings: GaitSettings | None = None,
+    scale: float = 1.0,
+    geometry: RobotGeometry = DEFAULT_GEOMETRY,
+) -> GaitResult:
+    """Walk ``pose`` scaled by ``scale`` for ``settings.seconds``; deterministic."""
+    settings = settings or GaitSettings()
+    posed = pose.scaled(scale)
+    targets = posed.mirrored()
+    dm = dynamics_model(geometry)
+    plan = crawl(targets, time_grid(settings.seconds, settings.rate_hz),
+                 settings.neutral_cycle_s, settings.swing_timing)
+    n = len(plan.time)
+    support = support_geometry(plan.p_world_foot, plan.swing_leg, targets.buffer_fraction)
+    zero = np.zeros((n, 2))
+    base = _kinematics(plan, targets, zero, dm, geometry)
+    thesis = settings.cop_model == "thesis"
+    if settings.balance:
+        base = _with_wrench(base, plan, zero, dm, settings.cop_model)
+        eps = 0.01
+        probe = _kinematics(plan, targets, np.full((n, 2), eps), dm, geometry, base)
+        kappa = (probe.com_world[:, :2] - base.com_world[:, :2]) / eps
+        shift = _balance_shift(plan, _cop(base, plan, dm), kappa, support,
+                               settings.balance_settings)
+        if not thesis:
+            dt = float(plan.time[1] - plan.time[0])
+            shift = _smooth_shift(shift, dt, settings.balance_settings.follow_time_s)
+        ev = _kinematics(plan, targets, shift, dm, geometry, base if thesis else None)
+        ev = replace(ev, wrench=base.wrench) if thesis else _with_wrench(
+            ev, plan, shift, dm, settings.cop_model)
+    else:
+        shift = zero
+        ev = _with_wrench(base, plan, zero, dm, settings.cop_model)
+    cop = _cop(ev, plan, dm)
+    margin = polygon_margin(support.triangle, cop)
+
+    torque = ratio = None
+    if settings.torques:
+        p_feet_xy = plan.p_world_foot[..., :2]
+        share = contact_weights(p_feet_xy, plan.in_stance, cop)
+        # the ground force (weight plus what the modelled motion needs), split by the shares
+        ground = ev.wrench[:, :3] @ plan.posture.R_world_body.T
+        ground[:, 2] += dm.total_mass * GRAVITY
+        forces = share[..., None] * ground[:, None, :]
+        torque = joint_torques(dm, ev.q, ev.v, ev.a, plan.posture.R_world_body, forces)
+        ratio = np.abs(torque) / dm.effort_limit
+
+    problems = _problems(plan.time, margin, ev.ik.clamped, ev.q, ratio, geometry,
+                         settings.torque_limits_count)
+    return GaitResult(
+        pose_name=pose.name,
+        pose_hash=pose.content_hash(),
+        scale=float(scale),
+        time=plan.time,
+        p_world_body=ev.p_world_body,
+        rpy_world_body=matrix_to_rpy(plan.posture.R_world_body),
+        p_world_foot=plan.p_world_foot,
+        p_body_foot=ev.p_body_foot,
+        q=ev.q,
+        swing_leg=plan.swing_leg,
+        in_stance=plan.in_stance,
+        support=support.triangle,
+        buffered=support.buffered,
+        com_xy=ev.com_world[:, :2],
+        cop=cop,
+        margin=margin,
+        shift=shift,
+        clamped=ev.ik.clamped,
+        within_limits=_within_limits(ev.q, geometry),
+        singularity_margin=ev.ik.singularity_margin,
+        torque=torque,
+        torque_ratio=ratio,
+        cycle_s=plan.cycle_s,
+        velocity=plan.velocity,
+        step_length=float(targets.step_length_m),
+        step_height=np.asarray(targets.step_height_m),
+        stable=not problems,
+        problems=tuple(problems),
+    )
+
+
+def _within_limits(q: np.ndarray, geometry: RobotGeometry) -> np.ndarray:
+    lo, hi = np.array(geometry.joint_lower), np.array(geometry.joint_upper)
+    return (q >= lo - 1e-9) & (q <= hi + 1e-9)
+
+
+def _problems(time, margin, clamped, q, ratio, geometry, count_torque) -> list[str]:
+    out = []
+    if margin.min() < 0:
+        k = int(np.argmin(margin))
+        out.append(
+            f"centre of pressure outside the support polygon for "
+            f"{np.mean(margin < 0):.0%} of the time (worst {margin[k] * 1000:.1f} mm at "
+            f"t = {time[k]:.2f} s)"
+        )
+    if clamped.any():
+        k, leg = np.argwhere(clamped)[0]
+        out.append(f"{LEGS[leg]} foot out of reach (first at t = {time[k]:.2f} s)")
+    ok = _within_limits(q, geometry)
+    if not ok.all():
+        k, leg, j = np.argwhere(~ok)[0]
+        lo, hi = geometry.joint_lower[j], geometry.joint_upper[j]
+        out.append(
+            f"joint {LEGS[leg]}_j{j + 1} at {np.degrees(q[k, leg, j]):.1f} deg is outside its "
+            f"limits [{np.degrees(lo):.0f}, {np.degrees(hi):.0f}] deg (t = {time[k]:.2f} s)"
+        )
+    if count_torque and ratio is not None and ratio.max() > 1.0:
+        k, leg, j = np.unravel_index(np.argmax(ratio), ratio.shape)
+        out.append(
+            f"joint {LEGS[leg]}_j{j + 1} needs {ratio[k, leg, j]:.0%} of its torque limit "
+            f"(t = {time[k]:.2f} s)"
+        )
+    return out
+
+
+@dataclass(frozen=True)
+class ShrinkResult:
+    """The largest scale at which a pose's gait runs stable, and the runs that found it."""
+
+    scale: float
+    """Largest stable scale found, to the resolution (1.0: the pose as authored is stable)."""
+    authored: GaitResult
+    """The gait of the pose as authored (scale 1)."""
+    stable: GaitResult | None
+    """The gait at ``scale`` (None if even the neutral pose is unstable)."""
+    evaluations: int
+    """Number of gait runs the search took."""
+
+
+def check_settings(pose: Pose, settings: GaitSettings | None = None) -> GaitSettings:
+    """Settings for judging a pose: two full cycles (the first settles the balance)."""
+    settings = settings or GaitSettings()
+    cycle = settings.neutral_cycle_s / max(abs(pose.speed_factor), 1e-9)
+    return replace(settings, seconds=2.0 * cycle)
+
+
+def max_stable_scale(
+    pose: Pose,
+    settings: GaitSettings | None = None,
+    resolution: float = 0.01,
+    geometry: RobotGeometry = DEFAULT_GEOMETRY,
+) -> ShrinkResult:
+    """Reduce the pose's deviation from neutral along its own direction (the thesis) until
+    its gait runs stable: bisection on the scale in [0, 1] to ``resolution``."""
+    steps = int(round(1.0 / resolution))
+    authored = simulate(pose, settings, 1.0, geometry)
+    evals = 1
+    if authored.stable:
+        return ShrinkResult(1.0, authored, authored, evals)
+    lo_run = simulate(pose, settings, 0.0, geometry)
+    evals += 1
+    if not lo_run.stable:
+        return ShrinkResult(0.0, authored, None, evals)
+    lo, hi = 0, steps  # lo stable, hi unstable (in units of resolution)
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        run = simulate(pose, settings, mid / steps, geometry)
+        evals += 1
+        if run.stable:
+            lo, lo_run = mid, run
+        else:
+            hi = mid
+    return ShrinkResult(lo / steps, authored, lo_run, evals)
