@@ -113,6 +113,17 @@ class BalanceSettings:
             raise ValueError("balance time_constant_s must be a positive number of seconds")
 
 
+def _triangle_margin(tri: np.ndarray, x: float, y: float) -> float:
+    """polygon_margin for one counter-clockwise triangle, in plain floats (a hot loop)."""
+    m = np.inf
+    for i in range(3):
+        ax, ay = tri[i]
+        bx, by = tri[(i + 1) % 3]
+        ex, ey = bx - ax, by - ay
+        m = min(m, ((x - ax) * -ey + (y - ay) * ex) / np.hypot(ex, ey))
+    return float(m)
+
+
 def balance_step(
     shift: np.ndarray,
     cop: np.ndarray,
@@ -131,16 +142,21 @@ def balance_step(
     constant`` of the way that puts the centre of pressure on the inside line; outside, all
     the way at once.
     """
-    d = float(np.dot(cop - line_point, line_normal))  # > 0: on the inner side of the line
+    nx, ny = float(line_normal[0]), float(line_normal[1])
+    cx, cy = float(cop[0]), float(cop[1])
+    d = (cx - line_point[0]) * nx + (cy - line_point[1]) * ny  # > 0: inner side of the line
     if settings.axes == "y":
-        direction = np.array([0.0, np.sign(line_normal[1]) or 1.0])
+        ux, uy = 0.0, (1.0 if ny >= 0 else -1.0)
     else:
-        direction = np.asarray(line_normal, dtype=float)
-    gain = float(np.dot(sensitivity * direction, line_normal))
+        ux, uy = nx, ny
+    gain = sensitivity[0] * ux * nx + sensitivity[1] * uy * ny
     if abs(gain) < 1e-6:
-        return shift
-    full = -d / gain * direction  # the shift change that puts the cop on the line
-    inside = polygon_margin(triangle, cop) >= 0
+        return np.asarray(shift, dtype=float)
+    step = -d / gain
+    inside = _triangle_margin(triangle, cx, cy) >= 0
     frac = min(dt / settings.time_constant_s, 1.0) if inside else 1.0
-    new = np.asarray(shift, dtype=float) + frac * full
-    return np.clip(new, -settings.max_shift_m, settings.max_shift_m)
+    lim = settings.max_shift_m
+    return np.array([
+        min(max(shift[0] + frac * step * ux, -lim), lim),
+        min(max(shift[1] + frac * step * uy, -lim), lim),
+    ])

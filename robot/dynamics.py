@@ -15,6 +15,7 @@ from functools import lru_cache
 import numpy as np
 import pinocchio as pin
 
+from robot.body import robot_fk
 from robot.geometry import DEFAULT_GEOMETRY, LEGS, RobotGeometry
 from robot.urdf import urdf_path
 
@@ -53,6 +54,8 @@ def dynamics_model(geometry: RobotGeometry = DEFAULT_GEOMETRY) -> DynamicsModel:
          for leg in LEGS]
     )
     legs_mass = float(sum(model.inertias[i].mass for i in range(1, model.njoints)))
+    for leg in LEGS:
+        assert model.parents[model.getJointId(f"{leg}_j1")] == 0, "hip joints hang on the body"
     return DynamicsModel(
         model=model,
         q_index=qi,
@@ -102,7 +105,8 @@ def leg_base_wrenches(
         pin.rnea(model, data, qf[k], vf[k], af[k])
         for li in np.flatnonzero(legs[k]):
             j = dm.hip_joint[li]
-            f = data.oMi[j].act(data.f[j])
+            # rnea leaves data.oMi alone; joint 1's parent is the body, so liMi is ^body M_j1
+            f = data.liMi[j].act(data.f[j])
             out[k, :3] += f.linear
             out[k, 3:] += f.angular
     return out
@@ -138,13 +142,28 @@ def contact_weights(p_feet_xy: np.ndarray, contact: np.ndarray, cop: np.ndarray)
     is outside, where the robot tips). Four: the least-norm shares that sum to 1 and put the
     resultant at the centre of pressure. ``p_feet_xy`` (N, 4, 2), ``contact`` (N, 4).
     """
+    p_feet_xy, contact, cop = np.asarray(p_feet_xy), np.asarray(contact), np.asarray(cop)
     N = len(cop)
     out = np.zeros((N, 4))
-    for k in range(N):
+    three = contact.sum(axis=1) == 3
+    if three.any():
+        k = np.flatnonzero(three)
+        idx = np.argsort(~contact[k], axis=1, kind="stable")[:, :3]  # the three stance feet
+        tri = np.take_along_axis(p_feet_xy[k], idx[..., None], axis=1)
+        a, b, c = tri[:, 0], tri[:, 1], tri[:, 2]
+        det = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1])
+        p = cop[k]
+        lb = ((p[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (c[:, 0] - a[:, 0]) * (p[:, 1] - a[:, 1]))
+        lc = ((b[:, 0] - a[:, 0]) * (p[:, 1] - a[:, 1]) - (p[:, 0] - a[:, 0]) * (b[:, 1] - a[:, 1]))
+        lam = np.clip(np.stack([det - lb - lc, lb, lc], axis=1) / det[:, None], 0.0, None)
+        lam /= np.maximum(lam.sum(axis=1, keepdims=True), 1e-12)
+        rows = out[k]
+        np.put_along_axis(rows, idx, lam, axis=1)
+        out[k] = rows
+    for k in np.flatnonzero(~three):
         idx = np.flatnonzero(contact[k])
         A = np.vstack([np.ones(len(idx)), p_feet_xy[k, idx].T])
-        lam = np.linalg.lstsq(A, np.array([1.0, *cop[k]]), rcond=None)[0]
-        lam = np.clip(lam, 0.0, None)
+        lam = np.clip(np.linalg.lstsq(A, np.array([1.0, *cop[k]]), rcond=None)[0], 0.0, None)
         out[k, idx] = lam / max(lam.sum(), 1e-12)
     return out
 
@@ -156,6 +175,7 @@ def joint_torques(
     a: np.ndarray,
     R_world_body: np.ndarray,
     foot_forces_world: np.ndarray,
+    geometry: RobotGeometry = DEFAULT_GEOMETRY,
 ) -> np.ndarray:
     """(N, 4, 7) joint torques, N m: RNEA with gravity and the stance feet's ground forces.
 
@@ -167,20 +187,21 @@ def joint_torques(
     data = model.createData()
     qf, vf, af = _flat(dm, q), _flat(dm, v), _flat(dm, a)
     f_body = foot_forces_world @ R_world_body  # world -> body axes
+    # the forces in each ankle joint's frame (joint 7 sits at DH frame 7; the foot hangs on it)
+    frames = robot_fk(q, geometry).T_body_frames
+    R7 = frames[:, :, 7, :3, :3]
+    arm = frames[:, :, 8, :3, 3] - frames[:, :, 7, :3, 3]
+    lin = np.einsum("nlji,nlj->nli", R7, f_body)
+    ang = np.einsum("nlji,nlj->nli", R7, np.cross(arm, f_body))
+    loaded = np.any(f_body != 0, axis=-1)
     fext = pin.StdVec_Force()
     for _ in range(model.njoints):
         fext.append(pin.Force.Zero())
     out = np.empty((len(qf), model.nv))
+    zero = pin.Force.Zero()
     for k in range(len(qf)):
-        pin.framesForwardKinematics(model, data, qf[k])
         for li in range(4):
-            j = dm.ankle_joint[li]
-            if np.any(f_body[k, li]):
-                p = data.oMf[dm.foot_frame[li]].translation
-                f = pin.Force(f_body[k, li], np.cross(p, f_body[k, li]))
-                fext[j] = data.oMi[j].actInv(f)
-            else:
-                fext[j] = pin.Force.Zero()
+            fext[dm.ankle_joint[li]] = pin.Force(lin[k, li], ang[k, li]) if loaded[k, li] else zero
         out[k] = pin.rnea(model, data, qf[k], vf[k], af[k], fext)
     return out[:, dm.q_index]
 

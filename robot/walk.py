@@ -15,7 +15,6 @@ from robot.balance import BalanceSettings, balance_step, polygon_margin, support
 from robot.body import robot_ik_tracked
 from robot.dynamics import (
     GRAVITY,
-    DynamicsModel,
     centre_of_pressure,
     com_body,
     contact_weights,
@@ -25,7 +24,7 @@ from robot.dynamics import (
 )
 from robot.gait import NEUTRAL_CYCLE_S, SWING_TIMINGS, CrawlPlan, crawl, time_grid
 from robot.geometry import DEFAULT_GEOMETRY, LEGS, RobotGeometry
-from robot.pose import FootTargets, Pose
+from robot.pose import Pose
 from robot.transforms import matrix_to_rpy
 
 COP_MODELS = ("thesis", "full")
@@ -285,7 +284,7 @@ def simulate(
         ground = ev.wrench[:, :3] @ plan.posture.R_world_body.T
         ground[:, 2] += dm.total_mass * GRAVITY
         forces = share[..., None] * ground[:, None, :]
-        torque = joint_torques(dm, ev.q, ev.v, ev.a, plan.posture.R_world_body, forces)
+        torque = joint_torques(dm, ev.q, ev.v, ev.a, plan.posture.R_world_body, forces, geometry)
         ratio = np.abs(torque) / dm.effort_limit
 
     problems = _problems(plan.time, margin, ev.ik.clamped, ev.q, ratio, geometry,
