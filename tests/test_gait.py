@@ -155,6 +155,7 @@ def test_cop_formula_against_a_hand_computed_case():
     F, tau = np.array([1.5, -2.0, 3.0]), np.array([0.2, -0.1, 0.05])
     cop = centre_of_pressure(com, M, np.eye(3), body, np.concatenate([F, tau])[None])
     # dx = -(tau_y + h F_x)/(F_z + w) = -(-0.1 + 0.45)/63.822 ; dy = (tau_x - h F_y)/(F_z + w)
+    assert abs(F[2] + w - 63.822) < 1e-12
     assert np.allclose(cop[0], [0.02 - 0.35 / 63.822, -0.01 + 0.8 / 63.822], atol=1e-12)
     # no wrench: the centre of mass's ground projection
     assert np.allclose(centre_of_pressure(com, M, np.eye(3), body, np.zeros((1, 6)))[0],
