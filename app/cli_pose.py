@@ -8,6 +8,7 @@ sub-parsers object, adds its parser and sets ``func(args) -> int``. Errors are r
 from __future__ import annotations
 
 import argparse
+import json
 import math
 from collections.abc import Callable
 
@@ -172,3 +173,64 @@ __all__ = [
     "show_json",
     "show_text",
 ]
+
+
+# ---- pose check ----------------------------------------------------------------------------
+
+
+@pose_command
+def add_check(sub: SubParsers) -> argparse.ArgumentParser:
+    """``pose check POSE [--json]``: reachability, singularities, balance, the shrink scale."""
+    from app.cli_gait import add_gait_options
+
+    p = sub.add_parser(
+        "check",
+        help="check a pose's gait: reach, singularities, balance, torque; find its stable scale",
+        description="Walk POSE for two cycles with balance, and shrink it toward neutral "
+        "until its gait is stable (the thesis's rule); report both.",
+    )
+    p.add_argument("pose", metavar="POSE", help="a built-in name or a pose file")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    add_gait_options(p)
+    p.set_defaults(func=cmd_check)
+    return p
+
+
+def check_report(pose: Pose, args: argparse.Namespace) -> dict:
+    """The ``pose check`` figures of the authored pose, with the shrink result beside them."""
+    from app.cli_gait import settings_from_args
+    from robot.walk import check_settings, gait_summary, max_stable_scale
+
+    settings = check_settings(pose, settings_from_args(args))
+    result = max_stable_scale(pose, settings)
+    authored = gait_summary(result.authored)
+    keys = ("reachable", "min_singularity_margin_deg", "stable", "min_margin_mm",
+            "peak_torque_ratio", "within_joint_limits", "problems")
+    out = {"pose": pose.name, "pose_hash": pose.content_hash()}
+    out.update({k: authored[k] for k in keys})
+    out["scale"] = result.scale
+    out["at_scale"] = gait_summary(result.stable) if result.stable is not None else None
+    out["evaluations"] = result.evaluations
+    return out
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    """Print the check report (text or JSON)."""
+    report = check_report(Pose.resolve(args.pose), args)
+    if args.json:
+        print(json.dumps(report, indent=2))
+        return 0
+    print(f"pose {report['pose']} ({report['pose_hash'][:12]}) as authored:")
+    print(f"  reachable: {report['reachable']}, joint limits: {report['within_joint_limits']}, "
+          f"singularity margin {report['min_singularity_margin_deg']:.1f} deg")
+    print(f"  stable: {report['stable']}, min margin {report['min_margin_mm']:.1f} mm, "
+          f"peak torque {report['peak_torque_ratio']:.0%} of limit")
+    for problem in report["problems"]:
+        print(f"  problem: {problem}")
+    at = report["at_scale"]
+    if at is None:
+        print("  not stable even at scale 0 (neutral)")
+    elif report["scale"] < 1:
+        print(f"largest stable scale {report['scale']:.2f}: min margin {at['min_margin_mm']:.1f} "
+              f"mm, peak torque {at['peak_torque_ratio']:.0%} of limit")
+    return 0

@@ -106,9 +106,11 @@ class RobotGeometry:
     link_masses: tuple[float, ...] = (0.15, 0.15, 0.20, 0.15, 0.20, 0.15, 0.05)
     """Masses of links 1..7 of each leg, kg: link i moves with joint i and carries servo i+1
     (126 g) with its bracket; links 3 and 5 add the thigh and shank tubes, link 7 is the foot."""
-    joint_lower: tuple[float, ...] = tuple(np.deg2rad([-180, -165, -180, -150, -180, -165, -180]))
-    """Lower joint limits theta1..theta7, rad (360 degree servos; knee folds to 150 degrees)."""
-    joint_upper: tuple[float, ...] = tuple(np.deg2rad([180, 165, 180, 150, 180, 165, 180]))
+    joint_lower: tuple[float, ...] = tuple(np.deg2rad([-270, -165, -270, -150, -270, -165, -270]))
+    """Lower joint limits theta1..theta7, rad. The twist joints (1, 3, 5, 7) run their servos
+    in multi-turn mode, limited by the cables to +-270 degrees; the bending joints (2, 4, 6)
+    by the brackets: 165 degrees, the knee folds to 150."""
+    joint_upper: tuple[float, ...] = tuple(np.deg2rad([270, 165, 270, 150, 270, 165, 270]))
     """Upper joint limits theta1..theta7, rad."""
     knee_sign: tuple[int, ...] = (1, 1, -1, -1)
     """Sign of theta4 per leg (FL, FR, HL, HR): front knees bend back, hind knees forward."""

@@ -403,3 +403,57 @@ def max_stable_scale(
         else:
             hi = mid
     return ShrinkResult(lo / steps, authored, lo_run, evals)
+
+
+def gait_summary(result: GaitResult) -> dict:
+    """The gait's figures measured on its output arrays (JSON-ready, mm and s).
+
+    Duty factor, swing order, step length and heights are read off the foot trajectories
+    and contact flags, not restated from the settings.
+    """
+    t, stance, feet = result.time, result.in_stance, result.p_world_foot
+    whole = int(np.floor((t[-1] - t[0] + (t[1] - t[0])) / result.cycle_s * (1 + 1e-9)))
+    n_whole = int(round(whole * result.cycle_s / (t[1] - t[0]))) if whole else len(t)
+    lifts = [tuple(x) for x in np.argwhere(stance[:-1] & ~stance[1:])]
+    lifts += [(-1, leg) for leg in np.flatnonzero(~stance[0])]  # swinging from the start
+    order = [LEGS[leg] for _, leg in sorted(lifts)]
+    seq: list[str] = []
+    for leg in order:
+        if leg in seq:
+            break
+        seq.append(leg)
+    steps, heights = [], []
+    for leg in range(4):
+        c = stance[:, leg]
+        up = np.flatnonzero(c[:-1] & ~c[1:])
+        down = np.flatnonzero(~c[:-1] & c[1:]) + 1
+        for a in up:
+            later = down[down > a]
+            if len(later):
+                steps.append(abs(feet[later[0], leg, 0] - feet[a, leg, 0]))
+        heights.append(float(feet[~c, leg, 2].max()) if (~c).any() else 0.0)
+    span = t[-1] - t[0]
+    return {
+        "pose": result.pose_name,
+        "pose_hash": result.pose_hash,
+        "scale": result.scale,
+        "duration_s": float(span),
+        "samples": len(t),
+        "duty_factor": {leg: float(stance[:n_whole, i].mean()) for i, leg in enumerate(LEGS)},
+        "swing_order": seq,
+        "step_length_mm": float(np.mean(steps)) * 1000 if steps else 0.0,
+        "step_height_mm": {leg: heights[i] * 1000 for i, leg in enumerate(LEGS)},
+        "body_velocity_mm_s": float(
+            (result.p_world_body[-1, 0] - result.p_world_body[0, 0]) / span * 1000),
+        "body_height_mm": float(result.p_world_body[0, 2] * 1000),
+        "body_pitch_deg": float(np.degrees(result.rpy_world_body[1])),
+        "cycle_s": result.cycle_s,
+        "min_margin_mm": result.min_margin * 1000,
+        "max_shift_mm": float(np.abs(result.shift).max() * 1000),
+        "stable": result.stable,
+        "reachable": not bool(result.clamped.any()),
+        "within_joint_limits": bool(result.within_limits.all()),
+        "min_singularity_margin_deg": float(np.degrees(result.singularity_margin.min())),
+        "peak_torque_ratio": result.peak_torque_ratio,
+        "problems": list(result.problems),
+    }

@@ -1054,13 +1054,13 @@ def test_cli_adding_a_subcommand_is_one_function(monkeypatch):
     monkeypatch.setattr(app.cli_pose, "POSE_COMMANDS", list(app.cli_pose.POSE_COMMANDS))
 
     @app.cli_pose.pose_command
-    def add_check(sub):
-        p = sub.add_parser("check")
+    def add_probe(sub):
+        p = sub.add_parser("probe")
         p.add_argument("pose")
         p.set_defaults(func=lambda args: 0 if Pose.resolve(args.pose) else 1)
         return p
 
-    status, _ = _run(["pose", "check", "sad"])
+    status, _ = _run(["pose", "probe", "sad"])
     assert status == 0
     # register() also hands back the nested sub-parsers object.
     p, nested = _parser()

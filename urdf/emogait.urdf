@@ -42,7 +42,7 @@
     <child link="FL_link1"/>
     <origin xyz="0.175 0.125 0" rpy="-6.123233995736765e-17 -0.7853981633974483 1.5707963267948966"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="FL_link2">
     <inertial>
@@ -88,7 +88,7 @@
     <child link="FL_link3"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="FL_link4">
     <inertial>
@@ -134,7 +134,7 @@
     <child link="FL_link5"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="FL_link6">
     <inertial>
@@ -180,7 +180,7 @@
     <child link="FL_link7"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="FL_foot"/>
   <joint name="FL_foot_joint" type="fixed">
@@ -209,7 +209,7 @@
     <child link="FR_link1"/>
     <origin xyz="0.175 -0.125 0" rpy="-6.123233995736765e-17 0.7853981633974483 1.5707963267948966"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="FR_link2">
     <inertial>
@@ -255,7 +255,7 @@
     <child link="FR_link3"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="FR_link4">
     <inertial>
@@ -301,7 +301,7 @@
     <child link="FR_link5"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="FR_link6">
     <inertial>
@@ -347,7 +347,7 @@
     <child link="FR_link7"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="FR_foot"/>
   <joint name="FR_foot_joint" type="fixed">
@@ -376,7 +376,7 @@
     <child link="HL_link1"/>
     <origin xyz="-0.175 0.125 0" rpy="-6.123233995736765e-17 -0.7853981633974483 -1.5707963267948966"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="HL_link2">
     <inertial>
@@ -422,7 +422,7 @@
     <child link="HL_link3"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="HL_link4">
     <inertial>
@@ -468,7 +468,7 @@
     <child link="HL_link5"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="HL_link6">
     <inertial>
@@ -514,7 +514,7 @@
     <child link="HL_link7"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="HL_foot"/>
   <joint name="HL_foot_joint" type="fixed">
@@ -543,7 +543,7 @@
     <child link="HR_link1"/>
     <origin xyz="-0.175 -0.125 0" rpy="-6.123233995736765e-17 0.7853981633974483 -1.5707963267948968"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="HR_link2">
     <inertial>
@@ -589,7 +589,7 @@
     <child link="HR_link3"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="HR_link4">
     <inertial>
@@ -635,7 +635,7 @@
     <child link="HR_link5"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="HR_link6">
     <inertial>
@@ -681,7 +681,7 @@
     <child link="HR_link7"/>
     <origin xyz="0 0 0" rpy="1.5707963267948966 0 0"/>
     <axis xyz="0 0 1"/>
-    <limit lower="-3.141592653589793" upper="3.141592653589793" effort="6.0" velocity="6.6"/>
+    <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
   <link name="HR_foot"/>
   <joint name="HR_foot_joint" type="fixed">
