@@ -11,7 +11,12 @@ import argparse
 import importlib
 import sys
 
-COMMAND_MODULES: tuple[str, ...] = ("app.cli_pose", "app.cli_gait", "app.cli_analysis")
+COMMAND_MODULES: tuple[str, ...] = (
+    "app.cli_pose",
+    "app.cli_gait",
+    "app.cli_analysis",
+    "app.cli_studio",
+)
 
 
 def build_parser() -> argparse.ArgumentParser:

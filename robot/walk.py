@@ -457,3 +457,42 @@ def gait_summary(result: GaitResult) -> dict:
         "peak_torque_ratio": result.peak_torque_ratio,
         "problems": list(result.problems),
     }
+
+
+@dataclass(frozen=True)
+class LiveShrink:
+    """The running form of the shrinking rule (thesis chapter 6): the scale in force of a gait
+    that is judged cycle by cycle, lowered while unstable, raised again while stable."""
+
+    target: float
+    """The intensity the author asked for (1 = the pose as authored)."""
+    scale: float
+    """The scale in force."""
+    ceiling: float
+    """The lowest scale found unstable so far: climbing stops just below it."""
+    stable_cycles: int = 0
+    """Stable cycles in a row at the current scale."""
+    step_down: float = 0.05
+    """Scale decrement after an unstable cycle."""
+    step_up: float = 0.01
+    """Scale increment after ``settle_cycles`` stable cycles."""
+    settle_cycles: int = 2
+    """Stable cycles needed before climbing."""
+
+    @staticmethod
+    def start(target: float) -> LiveShrink:
+        """The state for a newly chosen pose at intensity ``target``."""
+        return LiveShrink(target=float(target), scale=float(target), ceiling=np.inf)
+
+
+def live_shrink_step(state: LiveShrink, stable: bool) -> LiveShrink:
+    """The state after one judged cycle at ``state.scale``."""
+    if not stable:
+        return replace(state, scale=max(0.0, round(state.scale - state.step_down, 6)),
+                       ceiling=min(state.ceiling, state.scale), stable_cycles=0)
+    n = state.stable_cycles + 1
+    top = min(state.target, state.ceiling - state.step_up)
+    if n >= state.settle_cycles and state.scale < top - 1e-12:
+        return replace(state, scale=min(top, round(state.scale + state.step_up, 6)),
+                       stable_cycles=0)
+    return replace(state, stable_cycles=n)

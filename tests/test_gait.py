@@ -284,3 +284,26 @@ def test_torque_limits_can_count_in_the_shrinking_rule():
 def test_swing_start_phases_follow_the_swing_order():
     assert dict(zip(LEGS, SWING_START, strict=True)) == {"HR": 0.0, "FR": 0.25, "HL": 0.5,
                                                          "FL": 0.75}
+
+
+def test_live_shrinking_lowers_while_unstable_and_climbs_back_when_stable():
+    from robot.walk import LiveShrink, live_shrink_step
+
+    s = LiveShrink.start(1.0)
+    s = live_shrink_step(s, False)
+    assert s.scale == 0.95 and s.ceiling == 1.0
+    s = live_shrink_step(live_shrink_step(s, True), True)  # two stable cycles: climb
+    assert s.scale == 0.96
+    for _ in range(20):
+        s = live_shrink_step(s, True)
+    assert s.scale == 0.99  # never back to the scale that failed
+    # a running gait judged cycle by cycle settles on a stable scale of the bad pose
+    pose = unbalanceable_pose()
+    settings = check_settings(pose)
+    state, history = LiveShrink.start(1.0), []
+    for _ in range(40):
+        run = simulate(pose, settings, state.scale)
+        history.append((state.scale, run.stable))
+        state = live_shrink_step(state, run.stable)
+    assert history[-1][1] and history[-1][0] < 1.0
+    assert sum(stable for _, stable in history[-10:]) >= 8
