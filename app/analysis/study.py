@@ -147,7 +147,7 @@ def _table(table: RecognitionTable) -> dict:
 
 
 def analysis_to_dict(result: StudyAnalysis) -> dict:
-    """The JSON object ``emogait analyze --json`` prints (keys: see README_SECTION.md)."""
+    """The JSON object ``emogait analyze --json`` prints (keys: see README.md)."""
     thesis = to_jsonable(result.chi2_thesis)
     return {
         "source": result.source,
