@@ -9,38 +9,7 @@ import argparse
 import json
 import sys
 
-
-def _probability(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not 0 < value < 1:
-        raise argparse.ArgumentTypeError(f"must be between 0 and 1, got {text}")
-    return value
-
-
-def _positive_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
-    if not value > 0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {text}")
-    return value
-
-
-def _count(minimum: int):
-    def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"not a whole number: {text!r}") from None
-        if value < minimum:
-            raise argparse.ArgumentTypeError(f"must be >= {minimum}, got {text}")
-        return value
-
-    return parse
+from app.cli_args import in_range, positive_float, whole_number
 
 
 def register(subparsers) -> None:
@@ -58,14 +27,14 @@ def register(subparsers) -> None:
     )
     analyze.add_argument(
         "--alpha",
-        type=_probability,
+        type=in_range(0.0, 1.0),
         default=0.05,
         metavar="A",
         help="significance level; intervals are 1 - A (default 0.05)",
     )
     analyze.add_argument(
         "--draws",
-        type=_count(0),
+        type=whole_number(0),
         default=10_000,
         metavar="N",
         help="Monte Carlo and bootstrap draws (default 10000)",
@@ -83,34 +52,34 @@ def register(subparsers) -> None:
     )
     power.add_argument(
         "--effect",
-        type=_positive_float,
+        type=positive_float,
         default=0.3,
         metavar="W",
         help="Cohen's w (default 0.3, 'medium')",
     )
     power.add_argument(
-        "--alpha", type=_probability, default=0.05, metavar="A", help="significance (0.05)"
+        "--alpha", type=in_range(0.0, 1.0), default=0.05, metavar="A", help="significance (0.05)"
     )
     power.add_argument(
-        "--power", type=_probability, default=0.8, metavar="P", help="target power (0.8)"
+        "--power", type=in_range(0.0, 1.0), default=0.8, metavar="P", help="target power (0.8)"
     )
     power.add_argument(
         "--categories",
-        type=_count(2),
+        type=whole_number(2),
         default=5,
         metavar="K",
         help="answer categories (default 5 emotions): df = K - 1, and (K - 1)^2 for the table",
     )
     power.add_argument(
         "--trials-per-subject",
-        type=_count(1),
+        type=whole_number(1),
         default=15,
         metavar="T",
         help="answers per subject (default 15 = 3 blocks x 5 gaits)",
     )
     power.add_argument(
         "--achieved-n",
-        type=_count(1),
+        type=whole_number(1),
         default=75,
         metavar="N",
         help="observations of a finished study to report the power of (default 75, the thesis)",

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from app.cli_args import positive_float
 from robot.balance import BalanceSettings
 from robot.gait import SWING_TIMINGS
 from robot.geometry import LEGS
@@ -28,19 +29,6 @@ from robot.walk import (
     max_stable_scale,
     simulate,
 )
-
-
-def _positive(name: str):
-    def parse(text: str) -> float:
-        try:
-            x = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"{name} must be a number, got {text!r}") from None
-        if not (math.isfinite(x) and x > 0):
-            raise argparse.ArgumentTypeError(f"{name} must be a positive number, got {text!r}")
-        return x
-
-    return parse
 
 
 def add_gait_options(p: argparse.ArgumentParser) -> None:
@@ -80,9 +68,9 @@ def register(subparsers) -> None:
         "--scale is given.",
     )
     p.add_argument("pose", metavar="POSE")
-    p.add_argument("--seconds", type=_positive("--seconds"), default=10.0,
+    p.add_argument("--seconds", type=positive_float, default=10.0,
                    help="time span, s (default 10)")
-    p.add_argument("--rate", type=_positive("--rate"), default=100.0,
+    p.add_argument("--rate", type=positive_float, default=100.0,
                    help="sample rate, Hz (default 100)")
     p.add_argument("--no-balance", action="store_true",
                    help="the bare CPG: no balance shift and no shrinking")

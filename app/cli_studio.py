@@ -5,15 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-
-def _port(text: str) -> int:
-    try:
-        port = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"--port must be a whole number, got {text!r}") from None
-    if not 1 <= port <= 65535:
-        raise argparse.ArgumentTypeError(f"--port must be in 1..65535, got {port}")
-    return port
+from app.cli_args import whole_number
 
 
 def register(subparsers) -> None:
@@ -25,7 +17,7 @@ def register(subparsers) -> None:
     )
     p.add_argument("--host", default="127.0.0.1",
                    help="interface to bind (default 127.0.0.1: this machine only)")
-    p.add_argument("--port", type=_port, default=8080, help="TCP port (default 8080)")
+    p.add_argument("--port", type=whole_number(1, 65535), default=8080, help="TCP port (default 8080)")
     p.add_argument("--data", type=Path, default=Path("study_data"),
                    help="folder for saved poses and study data (default study_data/)")
     p.set_defaults(func=cmd_studio)

@@ -135,6 +135,28 @@ def _singularity_margin(theta: np.ndarray) -> np.ndarray:
     return np.minimum(t, np.pi - t)
 
 
+def _unit_xy(x, y, rho, tol):
+    """(x, y) / rho, and (1, 0) where rho <= tol (the direction is undefined there)."""
+    inv = 1.0 / np.maximum(rho, 1e-300)
+    c, s = x * inv, y * inv
+    bad = rho <= tol
+    if np.any(bad):
+        c, s = np.where(bad, 1.0, c), np.where(bad, 0.0, s)
+    return c, s
+
+
+def _planar_elbow_xyz(px, py, pz, c4, s4, d3, d5):
+    """Components of the planar knee point p'_e (theta3 = 0) for an ankle point (px, py, pz)."""
+    rho_p = np.hypot(px, py)
+    c1p, s1p = _unit_xy(px, py, rho_p, 0.0)
+    # 1p'_a = A1p^T p with A1p = Rz(t1p) Rx(pi/2): (rho_p, p_z) in the leg's plane
+    phi = np.arctan2(pz, rho_p)
+    psi = np.arctan2(d5 * s4, d3 + d5 * c4)
+    t2p = phi - psi + np.pi / 2
+    s2p = np.sin(t2p)
+    return d3 * c1p * s2p, d3 * s1p * s2p, -d3 * np.cos(t2p)
+
+
 def planar_elbow(p_ankle: np.ndarray, theta4: np.ndarray, d3: float = _D3, d5: float = _D5):
     """The knee point p'_e (..., 3) of the planar solution (theta3 = 0) for an ankle point.
 
@@ -142,15 +164,9 @@ def planar_elbow(p_ankle: np.ndarray, theta4: np.ndarray, d3: float = _D3, d5: f
     four-quadrant arctangent keeps it consistent along a trajectory), theta2' = phi - psi + pi/2.
     """
     p = np.asarray(p_ankle, dtype=float)
-    t1p = np.arctan2(p[..., 1], p[..., 0])
-    c1p, s1p = np.cos(t1p), np.sin(t1p)
-    # 1p'_a = A1p^T p with A1p = Rz(t1p) Rx(pi/2): u along the azimuth, w along z0.
-    u = c1p * p[..., 0] + s1p * p[..., 1]
-    phi = np.arctan2(p[..., 2], u)
-    psi = np.arctan2(d5 * np.sin(theta4), d3 + d5 * np.cos(theta4))
-    t2p = phi - psi + np.pi / 2
-    s2p = np.sin(t2p)
-    return d3 * np.stack([c1p * s2p, s1p * s2p, -np.cos(t2p)], axis=-1)
+    t4 = np.asarray(theta4, dtype=float)
+    e = _planar_elbow_xyz(p[..., 0], p[..., 1], p[..., 2], np.cos(t4), np.sin(t4), d3, d5)
+    return np.stack(e, axis=-1)
 
 
 def leg_ik_solve(
@@ -203,15 +219,7 @@ def leg_ik_solve(
     c4, s4 = np.cos(t4), np.sin(t4)
 
     # Planar solution (theta3 = 0): theta1' = atan2(p_y, p_x), theta2' = phi - psi + pi/2.
-    rho_p = np.hypot(px, py)
-    on_axis = rho_p <= 0.0
-    c1p = np.where(on_axis, 1.0, px / np.where(on_axis, 1.0, rho_p))
-    s1p = np.where(on_axis, 0.0, py / np.where(on_axis, 1.0, rho_p))
-    phi = np.arctan2(pz, rho_p)
-    psi = np.arctan2(d5 * s4, d3 + d5 * c4)
-    t2p = phi - psi + np.pi / 2
-    s2p, c2p = np.sin(t2p), np.cos(t2p)
-    ex, ey, ez = d3 * c1p * s2p, d3 * s1p * s2p, -d3 * c2p  # p'_e
+    ex, ey, ez = _planar_elbow_xyz(px, py, pz, c4, s4, d3, d5)  # p'_e
 
     # Rotate the planar knee about the hip-to-ankle axis by the elbow angle (appendix B).
     nx, ny, nz = px / r, py / r, pz / r
@@ -223,10 +231,8 @@ def leg_ik_solve(
 
     # theta1, theta2 from the knee point; shoulder singularity -> theta1 = 0.
     rho = np.hypot(pex, pey)
-    ok = rho > SINGULAR_TOL
-    t1 = np.where(ok, np.arctan2(pey, pex), 0.0)
-    c1 = np.where(ok, pex / np.where(ok, rho, 1.0), 1.0)
-    s1 = np.where(ok, pey / np.where(ok, rho, 1.0), 0.0)
+    c1, s1 = _unit_xy(pex, pey, rho, SINGULAR_TOL)
+    t1 = np.arctan2(s1, c1)
     t2 = np.arctan2(rho, -pez)
     le = np.hypot(rho, pez)
     s2, c2 = rho / le, -pez / le
@@ -255,9 +261,8 @@ def leg_ik_solve(
     w11, w21, w12, w22 = w(x4, 0), w(y4, 0), w(x4, 1), w(y4, 1)
     rho6 = np.hypot(w13, w23)
     regular = rho6 > SINGULAR_TOL
+    c5, s5 = _unit_xy(w13, w23, rho6, SINGULAR_TOL)
     t5 = np.arctan2(w23, w13)
-    c5 = np.where(regular, w13 / np.where(regular, rho6, 1.0), 1.0)
-    s5 = np.where(regular, w23 / np.where(regular, rho6, 1.0), 0.0)
     t6 = np.arctan2(w13 * c5 + w23 * s5, w33)
     t7 = np.arctan2(-w11 * s5 + w21 * c5, -w12 * s5 + w22 * c5)
     if not regular.all():
