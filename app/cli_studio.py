@@ -17,7 +17,8 @@ def register(subparsers) -> None:
     )
     p.add_argument("--host", default="127.0.0.1",
                    help="interface to bind (default 127.0.0.1: this machine only)")
-    p.add_argument("--port", type=whole_number(1, 65535), default=8080, help="TCP port (default 8080)")
+    p.add_argument("--port", type=whole_number(1, 65535), default=8080,
+                   help="TCP port (default 8080)")
     p.add_argument("--data", type=Path, default=Path("study_data"),
                    help="folder for saved poses and study data (default study_data/)")
     p.set_defaults(func=cmd_studio)

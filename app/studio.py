@@ -25,6 +25,7 @@ from robot.pose import Pose, PoseError
 from robot.transforms import rpy_to_matrix
 from robot.urdf import urdf_path
 from robot.walk import (
+    COP_MODELS,
     GaitResult,
     GaitSettings,
     LiveShrink,
@@ -337,19 +338,23 @@ class Studio:
     def _settings(self, seconds: float) -> GaitSettings:
         from robot.balance import BalanceSettings
 
+        # the browser can send anything: keep only the offered choices
+        axes = self.axes.value if self.axes.value in ("y", "xy") else "y"
+        model = self.cop_model.value if self.cop_model.value in COP_MODELS else "thesis"
         return GaitSettings(seconds=seconds, rate_hz=self.config.frame_rate,
-                            balance=bool(self.balance.value),
-                            balance_settings=BalanceSettings(axes=str(self.axes.value)),
-                            cop_model=str(self.cop_model.value))
+                            balance=self.balance.value is True,
+                            balance_settings=BalanceSettings(axes=axes),
+                            cop_model=model)
 
     def _next_cycle(self) -> None:
         """Run two cycles at the scale in force; the second (settled) one is played."""
         with self.lock:
             live = self.live
             pose, shrink = live.pose, live.shrink
-            if live.run is not None and not live.dirty and self.live_shrink.value:
+            shrinking = self.live_shrink.value is True
+            if live.run is not None and not live.dirty and shrinking:
                 shrink = live_shrink_step(shrink, bool(live.run.stable))
-            elif not self.live_shrink.value:
+            elif not shrinking:
                 shrink = replace(shrink, scale=live.intensity)
             settings = self._settings(2 * 2.0 / max(abs(pose.speed_factor), 1e-3))
         run = simulate(pose, settings, shrink.scale)
@@ -374,7 +379,7 @@ class Studio:
                     self._next_cycle()
                 with self.lock:
                     run, k = self.live.run, self.live.frame
-                    if self.play.value:
+                    if self.play.value is True:
                         self.live.frame += 1
                 if run is not None and k < len(run.time):
                     # a treadmill: the body's mean travel is taken out, the ground slides back

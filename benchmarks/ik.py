@@ -116,11 +116,14 @@ def main() -> None:
     cf_rate, cf_pos, cf_rot = bench_closed_form(args.n)
     print(f"closed form : {cf_rate:12.0f} leg solves/s  max pos err {cf_pos:.1e} m  "
           f"max rot err {cf_rot:.1e} rad  ({args.n} targets)")
-    nk_rate, nk_pos, nk_rot, ok, med_it = bench_clik(args.n_clik)
-    print(f"pinocchio IK: {nk_rate:12.0f} leg solves/s  max pos err {nk_pos:.1e} m  "
-          f"max rot err {nk_rot:.1e} rad  ({args.n_clik} targets, {ok:.0%} converged to "
-          f"{TOL:g}, median {med_it:.0f} iterations)")
-    print(f"ratio       : {cf_rate / nk_rate:12.0f} x")
+    # dt = 1: Gauss-Newton steps, the fastest form of the loop (the headline ratio);
+    # dt = 0.1: the step of Pinocchio's example as printed.
+    for dt, n in ((1.0, args.n_clik), (0.1, max(args.n_clik // 10, 10))):
+        nk_rate, nk_pos, nk_rot, ok, med_it = bench_clik(n, dt=dt)
+        print(f"pinocchio IK: {nk_rate:12.0f} leg solves/s  max pos err {nk_pos:.1e} m  "
+              f"max rot err {nk_rot:.1e} rad  ({n} targets, dt {dt:g}, {ok:.0%} converged "
+              f"to {TOL:g}, median {med_it:.0f} iterations)")
+        print(f"ratio       : {cf_rate / nk_rate:12.0f} x  (closed form / CLIK with dt {dt:g})")
     single = []
     _, T, e = targets(4)
     for _ in range(2000):

@@ -83,15 +83,25 @@ def leg_fk(q: np.ndarray, d3: float = _D3, d5: float = _D5) -> np.ndarray:
     return out
 
 
-def _inverse_rodrigues_unit(a, b, n):
-    """inverse_rodrigues on component triples (x, y, z) with a unit axis n."""
+def _inverse_rodrigues_cs(a, b, n):
+    """inverse_rodrigues on component triples (x, y, z) with a unit axis n: the angle and its
+    cosine and sine (angle 0, cosine 1 where a is parallel to n)."""
     na = n[0] * a[0] + n[1] * a[1] + n[2] * a[2]
     cx, cy, cz = n[1] * a[2] - n[2] * a[1], n[2] * a[0] - n[0] * a[2], n[0] * a[1] - n[1] * a[0]
     den = cx * cx + cy * cy + cz * cz  # |n x a|^2, the divisor appendix A's sine lacks
     cos_t = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] - na * na
     sin_t = cx * b[0] + cy * b[1] + cz * b[2]
     # both are over den; atan2 needs them on the same scale, not the division itself
-    return np.where(den <= SINGULAR_TOL**2, 0.0, np.arctan2(sin_t, cos_t))
+    c, s = _unit_xy(cos_t, sin_t, np.hypot(cos_t, sin_t), 0.0)
+    degenerate = den <= SINGULAR_TOL**2
+    if np.any(degenerate):
+        c, s = np.where(degenerate, 1.0, c), np.where(degenerate, 0.0, s)
+    return np.arctan2(s, c), c, s
+
+
+def _inverse_rodrigues_unit(a, b, n):
+    """inverse_rodrigues on component triples with a unit axis n."""
+    return _inverse_rodrigues_cs(a, b, n)[0]
 
 
 def inverse_rodrigues(a: np.ndarray, b: np.ndarray, n: np.ndarray) -> np.ndarray:
@@ -145,16 +155,19 @@ def _unit_xy(x, y, rho, tol):
     return c, s
 
 
-def _planar_elbow_xyz(px, py, pz, c4, s4, d3, d5):
-    """Components of the planar knee point p'_e (theta3 = 0) for an ankle point (px, py, pz)."""
+def _planar_elbow_xyz(px, py, pz, r, c4, s4, d3, d5):
+    """Components of the planar knee point p'_e (theta3 = 0) for an ankle point (px, py, pz)
+    at distance r from the hip, with theta4's cosine and sine consistent with r."""
     rho_p = np.hypot(px, py)
     c1p, s1p = _unit_xy(px, py, rho_p, 0.0)
-    # 1p'_a = A1p^T p with A1p = Rz(t1p) Rx(pi/2): (rho_p, p_z) in the leg's plane
-    phi = np.arctan2(pz, rho_p)
-    psi = np.arctan2(d5 * s4, d3 + d5 * c4)
-    t2p = phi - psi + np.pi / 2
-    s2p = np.sin(t2p)
-    return d3 * c1p * s2p, d3 * s1p * s2p, -d3 * np.cos(t2p)
+    # 1p'_a = A1p^T p with A1p = Rz(t1p) Rx(pi/2) is (rho_p, p_z): phi = atan2(p_z, rho_p),
+    # psi = atan2(d5 s4, d3 + d5 c4), and both vectors have length r (law of cosines), so
+    # theta2' = phi - psi + pi/2 has sin = cos(phi - psi) and cos = -sin(phi - psi)
+    inv = 1.0 / (r * r)
+    a, b = d3 + d5 * c4, d5 * s4
+    s2p = (rho_p * a + pz * b) * inv
+    c2p = -(pz * a - rho_p * b) * inv
+    return d3 * c1p * s2p, d3 * s1p * s2p, -d3 * c2p
 
 
 def planar_elbow(p_ankle: np.ndarray, theta4: np.ndarray, d3: float = _D3, d5: float = _D5):
@@ -165,7 +178,8 @@ def planar_elbow(p_ankle: np.ndarray, theta4: np.ndarray, d3: float = _D3, d5: f
     """
     p = np.asarray(p_ankle, dtype=float)
     t4 = np.asarray(theta4, dtype=float)
-    e = _planar_elbow_xyz(p[..., 0], p[..., 1], p[..., 2], np.cos(t4), np.sin(t4), d3, d5)
+    r = np.linalg.norm(p, axis=-1)
+    e = _planar_elbow_xyz(p[..., 0], p[..., 1], p[..., 2], r, np.cos(t4), np.sin(t4), d3, d5)
     return np.stack(e, axis=-1)
 
 
@@ -212,14 +226,17 @@ def leg_ik_solve(
     r2 = r * r
 
     # theta4: the half-angle form of appendix B (the printed formula's denominator is wrong).
-    t4 = 2.0 * np.arctan2(
-        np.sqrt(np.maximum((d3 + d5) ** 2 - r2, 0.0)), np.sqrt(np.maximum(r2 - (d3 - d5) ** 2, 0.0))
-    )
-    t4 = t4 * knee
-    c4, s4 = np.cos(t4), np.sin(t4)
+    # With A = (d3+d5)^2 - r^2 and B = r^2 - (d3-d5)^2: tan(theta4/2) = sqrt(A/B), so
+    # cos theta4 = (B - A)/(A + B) and sin theta4 = 2 sqrt(AB)/(A + B).
+    A = np.maximum((d3 + d5) ** 2 - r2, 0.0)
+    B = np.maximum(r2 - (d3 - d5) ** 2, 0.0)
+    sA, sB = np.sqrt(A), np.sqrt(B)
+    t4 = 2.0 * np.arctan2(sA, sB) * knee
+    inv = 1.0 / (A + B)
+    c4, s4 = (B - A) * inv, 2.0 * sA * sB * inv * knee
 
     # Planar solution (theta3 = 0): theta1' = atan2(p_y, p_x), theta2' = phi - psi + pi/2.
-    ex, ey, ez = _planar_elbow_xyz(px, py, pz, c4, s4, d3, d5)  # p'_e
+    ex, ey, ez = _planar_elbow_xyz(px, py, pz, r, c4, s4, d3, d5)  # p'_e
 
     # Rotate the planar knee about the hip-to-ankle axis by the elbow angle (appendix B).
     nx, ny, nz = px / r, py / r, pz / r
@@ -243,8 +260,7 @@ def leg_ik_solve(
     # theta3: the ankle with theta3 = 0 is p_e + d5 (s4 x2 + c4 z2); the inverse of Euler's
     # formula turns it onto p_a about z2 (knee singularity -> 0).
     a = tuple(d5 * (s4 * x2[i] + c4 * z2[i]) for i in range(3))
-    t3 = _inverse_rodrigues_unit(a, (px - pex, py - pey, pz - pez), z2)
-    c3, s3 = np.cos(t3), np.sin(t3)
+    t3, c3, s3 = _inverse_rodrigues_cs(a, (px - pex, py - pey, pz - pez), z2)
 
     # Frames 3 and 4 from frame 2: x3 = c3 x2 + s3 y2, y3 = -z2, z3 = -s3 x2 + c3 y2,
     # x4 = c4 x3 + s4 y3, y4 = z3, z4 = s4 x3 - c4 y3.
