@@ -191,6 +191,8 @@ def add_check(sub: SubParsers) -> argparse.ArgumentParser:
     )
     p.add_argument("pose", metavar="POSE", help="a built-in name or a pose file")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--search", choices=("bisect", "scan"), default="bisect",
+                   help="bisect the scale (fast) or scan down from 1 in 0.01 steps (exhaustive)")
     add_gait_options(p)
     p.set_defaults(func=cmd_check)
     return p
@@ -202,7 +204,7 @@ def check_report(pose: Pose, args: argparse.Namespace) -> dict:
     from robot.walk import check_settings, gait_summary, max_stable_scale
 
     settings = check_settings(pose, settings_from_args(args))
-    result = max_stable_scale(pose, settings)
+    result = max_stable_scale(pose, settings, method=args.search)
     authored = gait_summary(result.authored)
     keys = ("reachable", "min_singularity_margin_deg", "stable", "min_margin_mm",
             "peak_torque_ratio", "within_joint_limits", "problems")

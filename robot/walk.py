@@ -381,14 +381,29 @@ def max_stable_scale(
     settings: GaitSettings | None = None,
     resolution: float = 0.01,
     geometry: RobotGeometry = DEFAULT_GEOMETRY,
+    method: str = "bisect",
 ) -> ShrinkResult:
     """Reduce the pose's deviation from neutral along its own direction (the thesis) until
-    its gait runs stable: bisection on the scale in [0, 1] to ``resolution``."""
+    its gait runs stable; the largest stable scale in [0, 1] to ``resolution``.
+
+    ``method="bisect"`` (about 8 runs) assumes the unstable scales lie above the stable ones;
+    ``method="scan"`` walks down from 1 one resolution step at a time and so finds the largest
+    stable scale whatever the shape of the stable set.
+    """
+    if method not in ("bisect", "scan"):
+        raise ValueError(f"method must be 'bisect' or 'scan', got {method!r}")
     steps = int(round(1.0 / resolution))
     authored = simulate(pose, settings, 1.0, geometry)
     evals = 1
     if authored.stable:
         return ShrinkResult(1.0, authored, authored, evals)
+    if method == "scan":
+        for k in range(steps - 1, -1, -1):
+            run = simulate(pose, settings, k / steps, geometry)
+            evals += 1
+            if run.stable:
+                return ShrinkResult(k / steps, authored, run, evals)
+        return ShrinkResult(0.0, authored, None, evals)
     lo_run = simulate(pose, settings, 0.0, geometry)
     evals += 1
     if not lo_run.stable:

@@ -268,6 +268,9 @@ def test_an_unbalanceable_pose_is_shrunk_until_stable():
     assert result.stable.stable
     # and one resolution step more is not stable (the search found the edge)
     assert not simulate(pose, settings, min(result.scale + 0.01, 1.0)).stable
+    # the exhaustive downward scan finds the same largest stable scale
+    scan = max_stable_scale(pose, settings, method="scan")
+    assert scan.scale == result.scale and scan.stable.stable
 
 
 def test_torque_limits_can_count_in_the_shrinking_rule():
