@@ -36,6 +36,10 @@ def add_gait_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--cop-model", choices=COP_MODELS, default="thesis",
                    help="centre of pressure: the thesis's (static + swing leg) or the full "
                         "dynamics (default: thesis)")
+    p.add_argument("--balance-method", choices=("thesis", "zmp"), default="thesis",
+                   help="the thesis's reactive shift toward the buffered diagonal, or a sway "
+                        "planned so the zero-moment point stays in the buffered polygons "
+                        "(default: thesis)")
     p.add_argument("--balance-axes", choices=("y", "xy"), default="y",
                    help="shift the body in y only (the thesis) or in x and y (default: y)")
     p.add_argument("--swing-timing", choices=SWING_TIMINGS, default="cycloid",
@@ -52,7 +56,7 @@ def settings_from_args(args: argparse.Namespace, seconds: float = 10.0,
         rate_hz=rate,
         swing_timing=args.swing_timing,
         balance=balance,
-        balance_settings=BalanceSettings(axes=args.balance_axes),
+        balance_settings=BalanceSettings(method=args.balance_method, axes=args.balance_axes),
         cop_model=args.cop_model,
         torque_limits_count=args.torque_limits,
     )

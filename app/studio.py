@@ -199,6 +199,8 @@ class Studio:
             self.cop_model = gui.add_dropdown("COP model", ("thesis", "full"),
                                               initial_value="thesis")
             self.axes = gui.add_dropdown("Balance axes", ("y", "xy"), initial_value="y")
+            self.method = gui.add_dropdown("Balance method", ("thesis", "zmp"),
+                                           initial_value="thesis")
         with gui.add_folder("Status"):
             self.scale_box = gui.add_number("Scale in force", 1.0, disabled=True)
             self.margin_box = gui.add_number("Min margin (mm)", 0.0, disabled=True)
@@ -210,7 +212,7 @@ class Studio:
 
         self.pose_menu.on_update(lambda e: self._on_pose_menu(e.client))
         self.intensity.on_update(lambda e: self._on_intensity(e.client))
-        for h in (self.balance, self.live_shrink, self.cop_model, self.axes):
+        for h in (self.balance, self.live_shrink, self.cop_model, self.axes, self.method):
             h.on_update(lambda _e: self._mark_dirty())
         self.check_button.on_click(lambda e: self._on_check(e.client))
         self.export_button.on_click(lambda e: self._on_export(e.client))
@@ -341,9 +343,10 @@ class Studio:
         # the browser can send anything: keep only the offered choices
         axes = self.axes.value if self.axes.value in ("y", "xy") else "y"
         model = self.cop_model.value if self.cop_model.value in COP_MODELS else "thesis"
+        method = self.method.value if self.method.value in ("thesis", "zmp") else "thesis"
         return GaitSettings(seconds=seconds, rate_hz=self.config.frame_rate,
                             balance=self.balance.value is True,
-                            balance_settings=BalanceSettings(axes=axes),
+                            balance_settings=BalanceSettings(method=method, axes=axes),
                             cop_model=model)
 
     def _next_cycle(self) -> None:

@@ -96,6 +96,11 @@ def support_geometry(
 class BalanceSettings:
     """How the balance correction moves the body."""
 
+    method: str = "thesis"
+    """"thesis": the reactive correction toward the buffered diagonal line (figure 7);
+    "zmp": a planned sway whose zero-moment point (cart-table model) stays in the buffered
+    polygons (the better balance of chapter 6; pair it with the full centre-of-pressure
+    model)."""
     axes: str = "y"
     """"y": the thesis's lateral shift only; "xy": shift along the line's normal."""
     time_constant_s: float = 0.1
@@ -107,6 +112,8 @@ class BalanceSettings:
     critically damped system of this time constant (it cannot jump), s."""
 
     def __post_init__(self) -> None:
+        if self.method not in ("thesis", "zmp"):
+            raise ValueError(f"balance method must be 'thesis' or 'zmp', got {self.method!r}")
         if self.axes not in ("y", "xy"):
             raise ValueError(f"balance axes must be 'y' or 'xy', got {self.axes!r}")
         if not (self.time_constant_s > 0 and np.isfinite(self.time_constant_s)):
@@ -160,3 +167,86 @@ def balance_step(
         min(max(shift[0] + frac * step * ux, -lim), lim),
         min(max(shift[1] + frac * step * uy, -lim), lim),
     ])
+
+
+def closest_point_in_triangle(tri: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """(N, 2) the point of each counter-clockwise triangle (N, 3, 2) closest to ``p`` (N, 2):
+    ``p`` itself when inside."""
+    tri, p = np.asarray(tri, dtype=float), np.asarray(p, dtype=float)
+    inside = polygon_margin(tri, p) >= 0
+    best = p.copy()
+    dist = np.full(len(p), np.inf)
+    for i in range(3):
+        a, b = tri[:, i], tri[:, (i + 1) % 3]
+        e = b - a
+        t = np.clip(np.sum((p - a) * e, axis=1) / np.sum(e * e, axis=1), 0.0, 1.0)
+        q = a + t[:, None] * e
+        d = np.linalg.norm(p - q, axis=1)
+        closer = (d < dist) & ~inside
+        best[closer] = q[closer]
+        dist = np.minimum(dist, d)
+    return best
+
+
+def y_interval(tri: np.ndarray, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(lo, hi) of each triangle's cross-section at x (N,); at an x outside the triangle, the
+    cross-section at its nearest x."""
+    tri = np.asarray(tri, dtype=float)
+    x = np.clip(x, tri[..., 0].min(axis=1), tri[..., 0].max(axis=1))
+    lo = np.full(len(x), np.inf)
+    hi = np.full(len(x), -np.inf)
+    for i in range(3):
+        a, b = tri[:, i], tri[:, (i + 1) % 3]
+        dx = b[:, 0] - a[:, 0]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (x - a[:, 0]) / dx
+        hit = (t >= -1e-12) & (t <= 1 + 1e-12) & (np.abs(dx) > 1e-12)
+        y = a[:, 1] + np.clip(t, 0, 1) * (b[:, 1] - a[:, 1])
+        lo = np.where(hit, np.minimum(lo, y), lo)
+        hi = np.where(hit, np.maximum(hi, y), hi)
+    return lo, hi
+
+
+def plan_zmp_shift(
+    zmp0: np.ndarray,
+    sensitivity: np.ndarray,
+    com_height: float,
+    buffered: np.ndarray,
+    dt: float,
+    axes: str = "y",
+) -> np.ndarray:
+    """(N, 2) body shift whose zero-moment point stays in the buffered triangles.
+
+    ``zmp0`` (N, 2) is the zero-moment point without a shift and ``sensitivity`` (N, 2) how
+    much the centre of mass moves per metre of shift. Cart-table model: a shift d moves the
+    zero-moment point by ``k d - (h / g) d''``. The target is the point of each buffered
+    triangle nearest ``zmp0`` (along y only for ``axes="y"``), so no sway is planned where none
+    is needed; the shift solving ``k d - (h/g) d'' = target - zmp0`` with d'' = 0 at both ends
+    is a tridiagonal system (the two-point boundary problem keeps the pendulum's unstable mode
+    away).
+    """
+    from scipy.linalg import solve_banded
+
+    zmp0 = np.asarray(zmp0, dtype=float)
+    if axes == "y":
+        lo, hi = y_interval(buffered, zmp0[:, 0])
+        target = np.stack([zmp0[:, 0], np.clip(zmp0[:, 1], lo, hi)], axis=1)
+    else:
+        target = closest_point_in_triangle(buffered, zmp0)
+    err = target - zmp0
+    n = len(err)
+    c = com_height / 9.81 / dt**2
+    shift = np.zeros((n, 2))
+    for axis in range(2):
+        if axes == "y" and axis == 0:
+            continue
+        k = np.asarray(sensitivity, dtype=float)[:, axis]
+        ab = np.zeros((3, n))
+        ab[0, 1:] = -c
+        ab[1, :] = k + 2 * c
+        ab[2, :-1] = -c
+        # natural ends: the shift's acceleration is zero on the first and last sample
+        ab[1, 0], ab[0, 1] = k[0], 0.0
+        ab[1, -1], ab[2, -2] = k[-1], 0.0
+        shift[:, axis] = solve_banded((1, 1), ab, err[:, axis])
+    return shift

@@ -11,7 +11,13 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from robot.balance import BalanceSettings, balance_step, polygon_margin, support_geometry
+from robot.balance import (
+    BalanceSettings,
+    balance_step,
+    plan_zmp_shift,
+    polygon_margin,
+    support_geometry,
+)
 from robot.body import robot_ik_tracked
 from robot.dynamics import (
     GRAVITY,
@@ -144,8 +150,11 @@ def _unwrap_time(q: np.ndarray) -> np.ndarray:
 
 
 def _derivatives(q: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    """Central first and (three-point) second differences along time, one-sided at the ends."""
     v = np.gradient(q, dt, axis=0, edge_order=2)
-    a = np.gradient(v, dt, axis=0, edge_order=2)
+    a = np.empty_like(q)
+    a[1:-1] = (q[2:] - 2 * q[1:-1] + q[:-2]) / dt**2
+    a[0], a[-1] = a[1], a[-2]
     return v, a
 
 
@@ -262,11 +271,17 @@ def simulate(
         eps = 0.01
         probe = _kinematics(plan, targets, np.full((n, 2), eps), dm, geometry, base)
         kappa = (probe.com_world[:, :2] - base.com_world[:, :2]) / eps
-        shift = _balance_shift(plan, _cop(base, plan, dm), kappa, support,
-                               settings.balance_settings)
-        if not thesis:
-            dt = float(plan.time[1] - plan.time[0])
-            shift = _smooth_shift(shift, dt, settings.balance_settings.follow_time_s)
+        bs = settings.balance_settings
+        dt = float(plan.time[1] - plan.time[0])
+        if bs.method == "zmp":
+            com_height = float(np.mean(base.com_world[:, 2]))
+            shift = plan_zmp_shift(_cop(base, plan, dm), kappa, com_height, support.buffered,
+                                   dt, bs.axes)
+            shift = np.clip(shift, -bs.max_shift_m, bs.max_shift_m)
+        else:
+            shift = _balance_shift(plan, _cop(base, plan, dm), kappa, support, bs)
+            if not thesis:
+                shift = _smooth_shift(shift, dt, bs.follow_time_s)
         ev = _kinematics(plan, targets, shift, dm, geometry, base if thesis else None)
         ev = replace(ev, wrench=base.wrench) if thesis else _with_wrench(
             ev, plan, shift, dm, settings.cop_model)

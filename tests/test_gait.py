@@ -310,3 +310,48 @@ def test_live_shrinking_lowers_while_unstable_and_climbs_back_when_stable():
         state = live_shrink_step(state, run.stable)
     assert history[-1][1] and history[-1][0] < 1.0
     assert sum(stable for _, stable in history[-10:]) >= 8
+
+
+@pytest.mark.parametrize("name", ["neutral", "happy", "sad", "angry", "fearful"])
+def test_zmp_planned_sway_balances_the_full_dynamics(name):
+    from robot.balance import BalanceSettings
+
+    pose = Pose.builtin(name)
+    seconds = 2 * 2.0 / abs(pose.speed_factor)
+    reactive = simulate(pose, GaitSettings(seconds=seconds, cop_model="full", torques=False))
+    planned = {
+        axes: simulate(pose, GaitSettings(seconds=seconds, cop_model="full", torques=False,
+                                          balance_settings=BalanceSettings(method="zmp",
+                                                                           axes=axes)))
+        for axes in ("y", "xy")
+    }
+    # the thesis's reactive shift jumps at swing transitions: the full dynamics see it
+    assert reactive.min_margin < 0
+    for run in planned.values():
+        assert run.min_margin > 0, name
+        assert np.abs(np.diff(run.shift, axis=0)).max() < 0.01  # a smooth sway
+    # shifting along the line's normal needs less sway than shifting in y only
+    assert np.abs(planned["xy"].shift).max() < np.abs(planned["y"].shift).max()
+
+
+def test_zmp_plan_solves_the_cart_table_model():
+    from robot.balance import closest_point_in_triangle, plan_zmp_shift
+
+    rng = np.random.default_rng(3)
+    n, dt, h = 400, 0.01, 0.25
+    tri = np.array([[0.2, 0.15], [-0.15, 0.2], [0.15, -0.2]])
+    tris = np.broadcast_to(tri, (n, 3, 2)).copy()
+    zmp0 = 0.1 * np.stack([np.sin(np.linspace(0, 6, n)), np.cos(np.linspace(0, 4, n))], 1)
+    k = np.full((n, 2), 0.8) + 0.05 * rng.random((n, 2))
+    d = plan_zmp_shift(zmp0, k, h, tris, dt, axes="xy")
+    acc = np.zeros_like(d)
+    acc[1:-1] = (d[2:] - 2 * d[1:-1] + d[:-2]) / dt**2
+    zmp = zmp0 + k * d - h / 9.81 * acc
+    target = closest_point_in_triangle(tris, zmp0)
+    assert np.max(np.abs(zmp[1:-1] - target[1:-1])) < 1e-9
+    assert np.all(polygon_margin(tris, target) >= -1e-12)
+    inside = polygon_margin(tris, zmp0) >= 0
+    assert np.allclose(target[inside], zmp0[inside])
+    # a point outside goes to the boundary
+    out = ~inside
+    assert np.allclose(polygon_margin(tris[out], target[out]), 0, atol=1e-12)
