@@ -38,6 +38,13 @@ def main() -> None:
           f"real-time factor {60.0 / t_full:.0f}")
     print(f"baseline, no balance, no torques:                 {t_bare:.3f} s  "
           f"real-time factor {60.0 / t_bare:.0f}  (full / baseline = {t_full / t_bare:.2f})")
+    from robot.balance import BalanceSettings
+
+    zmp = GaitSettings(seconds=60.0, rate_hz=100.0, cop_model="full",
+                       balance_settings=BalanceSettings(method="zmp", axes="xy"))
+    t_zmp = best_of(lambda: simulate(pose, zmp))
+    print(f"full dynamics + ZMP-planned xy sway + torques:    {t_zmp:.3f} s  "
+          f"real-time factor {60.0 / t_zmp:.0f}")
     for name in ("neutral", "happy", "sad", "angry", "fearful"):
         p = Pose.builtin(name)
         settings = check_settings(p)
