@@ -16,14 +16,10 @@ import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-import numpy as np
 import viser
-from viser.extras import ViserUrdf
 
-from robot.geometry import LEGS
+from app.scene import RobotView
 from robot.pose import Pose, PoseError
-from robot.transforms import rpy_to_matrix
-from robot.urdf import urdf_path
 from robot.walk import (
     COP_MODELS,
     GaitResult,
@@ -136,39 +132,12 @@ class Studio:
         self.server.gui.configure_theme(control_width="large")
         self.live = _Live(pose=Pose.builtin("neutral"))
         self._stop = threading.Event()
-        self._build_scene()
+        self.view = RobotView(self.server, overlays=True)
         self._build_gui()
         self._thread = threading.Thread(target=self._animate, daemon=True)
         self._thread.start()
 
     # ---- scene ---------------------------------------------------------------------------
-
-    def _build_scene(self) -> None:
-        scene = self.server.scene
-        scene.set_up_direction("+z")
-        scene.add_grid("/ground", width=4.0, height=4.0, cell_size=0.1, plane="xy")
-        self.robot_frame = scene.add_frame("/robot", show_axes=False)
-        self.urdf = ViserUrdf(self.server, urdf_path(), root_node_name="/robot")
-        self.joint_names = list(self.urdf.get_actuated_joint_names())
-        self._joint_index = [
-            (LEGS.index(name[:2]), int(name.split("_j")[1]) - 1) for name in self.joint_names
-        ]
-
-    def _show(self, run: GaitResult, k: int, x_offset: float) -> None:
-        q = run.q[k]
-        self.urdf.update_cfg(np.array([q[leg, j] for leg, j in self._joint_index]))
-        p = run.p_world_body[k] - [x_offset, 0.0, 0.0]
-        R = rpy_to_matrix(run.rpy_world_body)
-        self.robot_frame.position = p
-        self.robot_frame.wxyz = viser.transforms.SO3.from_matrix(R).wxyz
-        tri = np.concatenate([run.support[k], np.zeros((3, 1))], axis=1) - [x_offset, 0, 0]
-        seg = np.stack([tri, np.roll(tri, -1, axis=0)], axis=1) + [0, 0, 0.002]
-        ok = run.margin[k] >= 0
-        colour = (40, 180, 60) if ok else (220, 40, 40)
-        self.server.scene.add_line_segments("/support", seg, colors=colour, thickness=3.0,
-                                            thickness_units="screen")
-        cop = np.array([*run.cop[k], 0.004]) - [x_offset, 0, 0]
-        self.server.scene.add_icosphere("/cop", radius=0.012, color=colour, position=cop)
 
     # ---- GUI -----------------------------------------------------------------------------
 
@@ -385,8 +354,7 @@ class Studio:
                     if self.play.value is True:
                         self.live.frame += 1
                 if run is not None and k < len(run.time):
-                    # a treadmill: the body's mean travel is taken out, the ground slides back
-                    self._show(run, k, run.velocity * run.time[k])
+                    self.view.show(run, k)
             except Exception as exc:  # keep the studio alive; report to the authors
                 for client in self.server.get_clients().values():
                     self._notify(client, "Gait error", str(exc), True)
