@@ -16,6 +16,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "app.cli_gait",
     "app.cli_analysis",
     "app.cli_studio",
+    "app.cli_study",
 )
 
 

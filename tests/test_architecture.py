@@ -26,7 +26,15 @@ def test_the_cli_parser_and_analysis_do_not_import_viser():
 def test_the_studio_binds_loopback_by_default():
     from app.cli import build_parser
     from app.studio import StudioConfig
+    from app.study.server import StudyConfig
 
-    assert StudioConfig().host == "127.0.0.1"
-    args = build_parser().parse_args(["studio"])
-    assert args.host == "127.0.0.1"
+    assert StudioConfig().host == "127.0.0.1" and StudyConfig().host == "127.0.0.1"
+    for command in ("studio", "study"):
+        assert build_parser().parse_args([command]).host == "127.0.0.1"
+    # the study is a server of its own: subjects cannot reach the studio's port
+    assert StudyConfig().port != StudioConfig().port
+
+
+def test_study_protocol_and_store_are_ui_free():
+    mods = modules_loaded_by("import app.study.protocol, app.study.store")
+    assert not any(m == "viser" or m.startswith("viser.") for m in mods)
