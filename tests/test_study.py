@@ -32,8 +32,29 @@ def test_intended_emotions_come_from_the_stimulus_names():
     assert [intended_emotion(s) for s in ("neutral", "happy", "sad", "angry", "fearful")] == [
         "Neutral", "Happy", "Sad", "Angry", "Fear"]
     assert intended_emotion("poses/sad-2.json") == "Sad"
+    assert intended_emotion("happy@0.5") == "Happy"
+    from app.study import parse_stimulus
+
+    assert parse_stimulus("happy@1.5") == ("happy", 1.5) and parse_stimulus("sad") == ("sad", 1.0)
+    for bad in ("happy@loud", "happy@-1", "happy@nan"):
+        with pytest.raises(ValueError, match="intensity"):
+            parse_stimulus(bad)
     with pytest.raises(ValueError, match="name it after its emotion"):
         intended_emotion("mystery")
+
+
+def test_intensity_stimuli_show_the_scaled_pose(tmp_path):
+    from app.study.server import StudyConfig, prepare_stimuli
+    from robot import Pose
+
+    cfg = StudyConfig(database=tmp_path / "x.sqlite", frame_rate=10.0,
+                      protocol=StudyProtocol(stimuli=("happy@0.5", "happy"),
+                                             stimulus_seconds=0.5))
+    stim = prepare_stimuli(cfg)
+    half = Pose.builtin("happy").scaled(0.5)
+    assert stim["happy@0.5"].pose_hash == half.scaled(stim["happy@0.5"].scale).content_hash()
+    assert stim["happy@0.5"].pose_hash != stim["happy"].pose_hash
+    assert stim["happy@0.5"].intended == "Happy"
 
 
 def test_the_store_commits_each_answer_and_rejects_bad_ones(tmp_path):

@@ -9,6 +9,7 @@ from app.study.protocol import (
     StudyProtocol,
     Trial,
     intended_emotion,
+    parse_stimulus,
     trial_order,
 )
 from app.study.store import GENDERS, SESSIONS_SCHEMA_SQL, StudyStore
@@ -22,5 +23,6 @@ __all__ = [
     "StudyStore",
     "Trial",
     "intended_emotion",
+    "parse_stimulus",
     "trial_order",
 ]

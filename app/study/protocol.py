@@ -30,7 +30,8 @@ class StudyProtocol:
     """What a blind session shows and asks."""
 
     stimuli: tuple[str, ...] = ("neutral", "happy", "sad", "angry", "fearful")
-    """Stimulus ids: built-in pose names or pose files, each shown once per block."""
+    """Stimulus ids: built-in pose names or pose files, each shown once per block, optionally
+    at an intensity (``happy@0.5``, ``happy@1.5``)."""
     blocks: int = 3
     """Number of blocks (the thesis: 3)."""
     stimulus_seconds: float = 12.0
@@ -75,9 +76,25 @@ def trial_order(protocol: StudyProtocol, seed: int) -> tuple[Trial, ...]:
     return tuple(trials)
 
 
+def parse_stimulus(stimulus: str) -> tuple[str, float]:
+    """``pose[@intensity]`` -> (pose name or file, intensity): ``happy@0.5`` is the happy pose
+    at half its deviation from neutral (the thesis's subtle and emphatic displays)."""
+    pose, _, tail = stimulus.partition("@")
+    if not tail:
+        return pose, 1.0
+    try:
+        intensity = float(tail)
+    except ValueError:
+        raise ValueError(f"stimulus {stimulus!r}: the intensity after @ must be a number, "
+                         "e.g. happy@0.5") from None
+    if not (np.isfinite(intensity) and 0 <= intensity <= 3):
+        raise ValueError(f"stimulus {stimulus!r}: the intensity must be between 0 and 3")
+    return pose, intensity
+
+
 def intended_emotion(stimulus: str) -> str:
     """The emotion a stimulus is designed to show, from its name (``fearful`` -> Fear)."""
-    name = stimulus.rsplit("/", 1)[-1].removesuffix(".json").split("-")[0]
+    name = parse_stimulus(stimulus)[0].rsplit("/", 1)[-1].removesuffix(".json").split("-")[0]
     emotion = normalize_emotion(name)
     if emotion is None:
         raise ValueError(f"cannot tell which of {EMOTIONS} the stimulus {stimulus!r} shows; "

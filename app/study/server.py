@@ -24,6 +24,7 @@ from app.study.protocol import (
     StudyProtocol,
     Trial,
     intended_emotion,
+    parse_stimulus,
     trial_order,
 )
 from app.study.store import GENDERS, StudyStore
@@ -75,7 +76,10 @@ def prepare_stimuli(config: StudyConfig) -> dict[str, Stimulus]:
     """Walk every stimulus pose once, shrunk until stable if it needs it."""
     out = {}
     for name in config.protocol.stimuli:
-        pose = Pose.resolve(name)
+        source, intensity = parse_stimulus(name)
+        pose = Pose.resolve(source)
+        if intensity != 1.0:
+            pose = pose.scaled(intensity)
         scale = max_stable_scale(pose, check_settings(pose, config.gait)).scale
         seconds = max(config.protocol.stimulus_seconds, 2.0 / config.frame_rate)
         run = simulate(pose, replace(config.gait, seconds=seconds, rate_hz=config.frame_rate,
