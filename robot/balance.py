@@ -68,10 +68,9 @@ class SupportGeometry:
 def support_geometry(
     p_world_feet: np.ndarray, swing_leg: np.ndarray, fraction: float
 ) -> SupportGeometry:
-    """Support triangles of the three stance feet (N, 4, 3 feet; N swing indices) and the
-    inside line of each buffered triangle: the edge across the body, between the two stance
-    feet that are not diagonal to ... each other's absent partner, i.e. the edge opposite the
-    foot diagonal to the swing leg."""
+    """Support triangles of the three stance feet (feet (N, 4, 3), swing leg indices (N,))
+    and the inside line of each buffered triangle: its edge across the body, opposite the
+    stance foot diagonal to the swing leg."""
     N = len(swing_leg)
     stance = np.array([[j for j in range(4) if j != s] for s in range(4)])[swing_leg]
     tri = np.take_along_axis(p_world_feet[..., :2], stance[..., None], axis=1)

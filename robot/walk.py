@@ -442,8 +442,9 @@ def gait_summary(result: GaitResult) -> dict:
     and contact flags, not restated from the settings.
     """
     t, stance, feet = result.time, result.in_stance, result.p_world_foot
-    whole = int(np.floor((t[-1] - t[0] + (t[1] - t[0])) / result.cycle_s * (1 + 1e-9)))
-    n_whole = int(round(whole * result.cycle_s / (t[1] - t[0]))) if whole else len(t)
+    dt = t[1] - t[0]
+    whole = int(np.floor(len(t) * dt / result.cycle_s + 1e-9))  # whole cycles in the run
+    n_whole = int(round(whole * result.cycle_s / dt)) if whole else len(t)
     lifts = [tuple(x) for x in np.argwhere(stance[:-1] & ~stance[1:])]
     lifts += [(-1, leg) for leg in np.flatnonzero(~stance[0])]  # swinging from the start
     order = [LEGS[leg] for _, leg in sorted(lifts)]
