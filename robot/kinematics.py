@@ -92,7 +92,7 @@ def _inverse_rodrigues_cs(a, b, n):
     cos_t = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] - na * na
     sin_t = cx * b[0] + cy * b[1] + cz * b[2]
     # both are over den; atan2 needs them on the same scale, not the division itself
-    c, s = _unit_xy(cos_t, sin_t, np.hypot(cos_t, sin_t), 0.0)
+    c, s = _unit_xy(cos_t, sin_t, _norm2(cos_t, sin_t), 0.0)
     degenerate = den <= SINGULAR_TOL**2
     if np.any(degenerate):
         c, s = np.where(degenerate, 1.0, c), np.where(degenerate, 0.0, s)
@@ -145,6 +145,11 @@ def _singularity_margin(theta: np.ndarray) -> np.ndarray:
     return np.minimum(t, np.pi - t)
 
 
+def _norm2(x, y):
+    """sqrt(x^2 + y^2) (np.hypot is ten times slower; lengths here are far from overflow)."""
+    return np.sqrt(x * x + y * y)
+
+
 def _unit_xy(x, y, rho, tol):
     """(x, y) / rho, and (1, 0) where rho <= tol (the direction is undefined there)."""
     inv = 1.0 / np.maximum(rho, 1e-300)
@@ -158,7 +163,7 @@ def _unit_xy(x, y, rho, tol):
 def _planar_elbow_xyz(px, py, pz, r, c4, s4, d3, d5):
     """Components of the planar knee point p'_e (theta3 = 0) for an ankle point (px, py, pz)
     at distance r from the hip, with theta4's cosine and sine consistent with r."""
-    rho_p = np.hypot(px, py)
+    rho_p = _norm2(px, py)
     c1p, s1p = _unit_xy(px, py, rho_p, 0.0)
     # 1p'_a = A1p^T p with A1p = Rz(t1p) Rx(pi/2) is (rho_p, p_z): phi = atan2(p_z, rho_p),
     # psi = atan2(d5 s4, d3 + d5 c4), and both vectors have length r (law of cosines), so
@@ -247,11 +252,11 @@ def leg_ik_solve(
     pez = nz * k + ez * ce + (nx * ey - ny * ex) * se
 
     # theta1, theta2 from the knee point; shoulder singularity -> theta1 = 0.
-    rho = np.hypot(pex, pey)
+    rho = _norm2(pex, pey)
     c1, s1 = _unit_xy(pex, pey, rho, SINGULAR_TOL)
     t1 = np.arctan2(s1, c1)
     t2 = np.arctan2(rho, -pez)
-    le = np.hypot(rho, pez)
+    le = _norm2(rho, pez)
     s2, c2 = rho / le, -pez / le
     x2 = (c1 * c2, s1 * c2, s2)
     y2 = (s1, -c1, 0.0)
@@ -275,7 +280,7 @@ def leg_ik_solve(
 
     w13, w23, w33 = w(x4, 2), w(y4, 2), w(z4, 2)
     w11, w21, w12, w22 = w(x4, 0), w(y4, 0), w(x4, 1), w(y4, 1)
-    rho6 = np.hypot(w13, w23)
+    rho6 = _norm2(w13, w23)
     regular = rho6 > SINGULAR_TOL
     c5, s5 = _unit_xy(w13, w23, rho6, SINGULAR_TOL)
     t5 = np.arctan2(w23, w13)
