@@ -345,8 +345,10 @@ class Studio:
             t0 = time.perf_counter()
             try:
                 with self.lock:
-                    need = self.live.run is None or self.live.dirty or (
-                        self.live.frame >= len(self.live.run.time))
+                    # a new pose or setting, or the end of the cycle being played (after an
+                    # error nothing is retried until the author changes something)
+                    need = self.live.dirty or (
+                        self.live.run is not None and self.live.frame >= len(self.live.run.time))
                 if need:
                     self._next_cycle()
                 with self.lock:
@@ -360,7 +362,8 @@ class Studio:
                     self._notify(client, "Gait error", str(exc), True)
                 with self.lock:
                     self.live.dirty = False
-                time.sleep(1.0)
+                    self.live.run = None
+                    self.status.content = f"**cannot walk this pose**: {exc}"
             time.sleep(max(0.0, period - (time.perf_counter() - t0)))
 
     def stop(self) -> None:
