@@ -178,3 +178,37 @@ def robot_foot_pose(
     """Back from joint angles (..., 4, 7) to (p_body_foot, rpy_body_foot, elbow) per leg."""
     T = robot_fk(q, geometry).T_body_foot
     return T[..., :3, 3], matrix_to_rpy(T[..., :3, :3]), elbow_angle(q, geometry.d3, geometry.d5)
+
+
+def _segment_distance(p1, q1, p2, q2):
+    """Closest distance between segments p1-q1 and p2-q2 (..., 3), batched."""
+    d1, d2, r = q1 - p1, q2 - p2, p1 - p2
+    a = np.sum(d1 * d1, -1)
+    e = np.sum(d2 * d2, -1)
+    b = np.sum(d1 * d2, -1)
+    c = np.sum(d1 * r, -1)
+    f = np.sum(d2 * r, -1)
+    den = a * e - b * b
+    ok = den > 1e-15
+    s = np.clip(np.where(ok, (b * f - c * e) / np.where(ok, den, 1.0), 0.0), 0.0, 1.0)
+    t = np.clip((b * s + f) / e, 0.0, 1.0)
+    s = np.clip((b * t - c) / a, 0.0, 1.0)
+    return np.linalg.norm(p1 + d1 * s[..., None] - p2 - d2 * t[..., None], axis=-1)
+
+
+def leg_clearance(q: np.ndarray, geometry: RobotGeometry = DEFAULT_GEOMETRY) -> np.ndarray:
+    """(...,) the smallest gap (m) between the thigh and shank tubes of different legs for
+    joint angles (..., 4, 7): the distance of their axes less both radii (< 0: they collide)."""
+    fk = robot_fk(q, geometry)
+    hip, knee, ankle = fk.p_hip, fk.p_knee, fk.p_ankle
+    r_thigh, r_shank = geometry.links[2].size[0], geometry.links[4].size[0]
+    segments = [(hip, knee, r_thigh), (knee, ankle, r_shank)]
+    gap = np.full(q.shape[:-2], np.inf)
+    for la in range(4):
+        for lb in range(la + 1, 4):
+            for pa, qa, ra in segments:
+                for pb, qb, rb in segments:
+                    d = _segment_distance(pa[..., la, :], qa[..., la, :], pb[..., lb, :],
+                                          qb[..., lb, :])
+                    gap = np.minimum(gap, d - ra - rb)
+    return gap

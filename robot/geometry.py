@@ -101,6 +101,11 @@ class RobotGeometry:
     fully upright (legs straight down) puts the body 50 cm above the ground (thesis)."""
     mount_angle: float = np.pi / 4
     """Hip mounting angle below the body's x-y plane, rad (thesis: 45 degrees)."""
+    mount_turn: float = -np.pi / 18
+    """Turn of every hip mount about the vertical, rad (the thesis does not say): at -10
+    degrees the long, deeply bent legs of the neutral pose pass each other (their tubes stay
+    21 mm apart; with no turn they collide) and every built-in final pose walks with its
+    legs clear, within the servos' speed and away from singularities."""
     servo: ServoSpec = field(default_factory=ServoSpec)
     """The servo class of all 28 joints."""
     link_masses: tuple[float, ...] = (0.15, 0.15, 0.20, 0.15, 0.20, 0.15, 0.05)
@@ -154,16 +159,16 @@ class RobotGeometry:
     def T_body_base(self, leg: str) -> np.ndarray:
         """The thesis's ^robot T_0: the leg's DH base frame in the body frame (4, 4).
 
-        Joint 1's axis z0 lies in the body's y-z plane, 45 degrees from the horizontal; the
-        straight leg of the zero configuration points along -z0, 45 degrees below the x-y
-        plane (outward for the front legs, inward for the hind legs, whose mount is the front
-        mount turned 180 degrees about the vertical). The right legs are the mirror images of
-        the left ones: ``R_right = MIRROR_Y @ R_left @ DH_FLIP_X``.
+        The straight leg of the zero configuration points along -z0, 45 degrees below the x-y
+        plane (``mount_angle``), outward-sideways on the front legs and inward on the hind
+        legs, whose mount is the front mount turned 180 degrees about the vertical; every
+        mount is then turned by ``mount_turn`` about the vertical. The right legs are the
+        mirror images of the left ones: ``R_right = MIRROR_Y @ R_left @ DH_FLIP_X``.
         """
         _check_leg(leg)
         # The -90 degree turn about z0 puts theta1 near +90 degrees on all four legs in the
         # neutral pose, far from the +-180 degree stops (the mirror maps theta1 to pi - theta1).
-        R = rot_x(-self.mount_angle) @ rot_z(-np.pi / 2)
+        R = rot_z(self.mount_turn) @ rot_x(-self.mount_angle) @ rot_z(-np.pi / 2)
         if leg[0] == "F":
             R = rot_z(np.pi) @ R
         if leg[1] == "R":

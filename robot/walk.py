@@ -18,7 +18,7 @@ from robot.balance import (
     polygon_margin,
     support_geometry,
 )
-from robot.body import robot_ik_tracked
+from robot.body import leg_clearance, robot_ik_tracked
 from robot.dynamics import (
     GRAVITY,
     centre_of_pressure,
@@ -116,6 +116,11 @@ class GaitResult:
     """(N, 4, 7) joint angle within its limits."""
     singularity_margin: np.ndarray
     """(N, 4, 3) theta2, theta4, theta6 distance from 0 and pi, rad."""
+    clearance: np.ndarray
+    """(N,) smallest gap between the thigh and shank tubes of different legs, m (< 0: the
+    legs collide)."""
+    joint_speed: np.ndarray
+    """(N, 4, 7) |joint velocity|, rad/s."""
     torque: np.ndarray | None
     """(N, 4, 7) joint torques, N m (None if not computed)."""
     torque_ratio: np.ndarray | None
@@ -302,8 +307,9 @@ def simulate(
         torque = joint_torques(dm, ev.q, ev.v, ev.a, plan.posture.R_world_body, forces, geometry)
         ratio = np.abs(torque) / dm.effort_limit
 
+    clearance = leg_clearance(ev.q, geometry)
     problems = _problems(plan.time, margin, ev.ik.clamped, ev.q, ratio, geometry,
-                         settings.torque_limits_count)
+                         settings.torque_limits_count, clearance)
     return GaitResult(
         pose_name=pose.name,
         pose_hash=pose.content_hash(),
@@ -325,6 +331,8 @@ def simulate(
         clamped=ev.ik.clamped,
         within_limits=_within_limits(ev.q, geometry),
         singularity_margin=ev.ik.singularity_margin,
+        clearance=clearance,
+        joint_speed=np.abs(ev.v),
         torque=torque,
         torque_ratio=ratio,
         cycle_s=plan.cycle_s,
@@ -341,7 +349,7 @@ def _within_limits(q: np.ndarray, geometry: RobotGeometry) -> np.ndarray:
     return (q >= lo - 1e-9) & (q <= hi + 1e-9)
 
 
-def _problems(time, margin, clamped, q, ratio, geometry, count_torque) -> list[str]:
+def _problems(time, margin, clamped, q, ratio, geometry, count_torque, clearance) -> list[str]:
     out = []
     if margin.min() < 0:
         k = int(np.argmin(margin))
@@ -361,6 +369,10 @@ def _problems(time, margin, clamped, q, ratio, geometry, count_torque) -> list[s
             f"joint {LEGS[leg]}_j{j + 1} at {np.degrees(q[k, leg, j]):.1f} deg is outside its "
             f"limits [{np.degrees(lo):.0f}, {np.degrees(hi):.0f}] deg (t = {time[k]:.2f} s)"
         )
+    if clearance.min() < 0:
+        k = int(np.argmin(clearance))
+        out.append(f"legs collide: tubes {-clearance[k] * 1000:.1f} mm into each other at "
+                   f"t = {time[k]:.2f} s")
     if count_torque and ratio is not None and ratio.max() > 1.0:
         k, leg, j = np.unravel_index(np.argmax(ratio), ratio.shape)
         out.append(
@@ -485,6 +497,8 @@ def gait_summary(result: GaitResult) -> dict:
         "reachable": not bool(result.clamped.any()),
         "within_joint_limits": bool(result.within_limits.all()),
         "min_singularity_margin_deg": float(np.degrees(result.singularity_margin.min())),
+        "min_leg_clearance_mm": float(result.clearance.min() * 1000),
+        "peak_joint_speed_rad_s": float(result.joint_speed.max()),
         "peak_torque_ratio": result.peak_torque_ratio,
         "problems": list(result.problems),
     }

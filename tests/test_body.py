@@ -104,3 +104,33 @@ def test_body_foot_pose_round_trip_including_elbow(seed):
     assert np.max(np.abs(np.angle(np.exp(1j * (e2 - e))))) < 1e-9
     T = foot_transforms(p, rpy)
     assert np.max(np.abs(base_ankle_to_body_foot(body_foot_to_base_ankle(T)) - T)) < 1e-12
+
+
+def test_segment_distance_against_brute_force():
+    from robot.body import _segment_distance
+
+    rng = np.random.default_rng(4)
+    p1, q1, p2, q2 = rng.normal(size=(4, 200, 3))
+    q1[:10] = p1[:10] + 1e-9  # near-degenerate segments too
+    d = _segment_distance(p1, q1, p2, q2)
+    s = np.linspace(0, 1, 401)
+    a = p1[:, None, :] + s[None, :, None] * (q1 - p1)[:, None, :]
+    b = p2[:, None, :] + s[None, :, None] * (q2 - p2)[:, None, :]
+    brute = np.linalg.norm(a[:, :, None] - b[:, None, :], axis=-1).min(axis=(1, 2))
+    assert np.all(d <= brute + 1e-12) and np.all(brute - d < 5e-3)
+
+
+def test_neutral_gait_legs_pass_each_other_without_colliding():
+    from robot.body import leg_clearance
+    from robot.geometry import RobotGeometry
+    from robot.pose import Pose
+    from robot.walk import GaitSettings, simulate
+
+    run = simulate(Pose.builtin("neutral"), GaitSettings(seconds=4.0, torques=False))
+    assert run.clearance.min() > 0.01 and np.allclose(run.clearance, leg_clearance(run.q))
+    # without the mount's turn about the vertical the neutral legs would collide
+    plain = RobotGeometry(mount_turn=0.0)
+    run0 = simulate(Pose.builtin("neutral"), GaitSettings(seconds=4.0, torques=False), 1.0,
+                    plain)
+    assert run0.clearance.min() < 0 and not run0.stable
+    assert any("legs collide" in p for p in run0.problems)

@@ -40,7 +40,7 @@
   <joint name="FL_j1" type="revolute">
     <parent link="body"/>
     <child link="FL_link1"/>
-    <origin xyz="0.175 0.125 0" rpy="-6.123233995736765e-17 -0.7853981633974483 1.5707963267948966"/>
+    <origin xyz="0.175 0.125 0" rpy="-6.123233995736765e-17 -0.7853981633974483 1.3962634015954636"/>
     <axis xyz="0 0 1"/>
     <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
@@ -207,7 +207,7 @@
   <joint name="FR_j1" type="revolute">
     <parent link="body"/>
     <child link="FR_link1"/>
-    <origin xyz="0.175 -0.125 0" rpy="-6.123233995736765e-17 0.7853981633974483 1.5707963267948966"/>
+    <origin xyz="0.175 -0.125 0" rpy="-6.123233995736765e-17 0.7853981633974483 1.7453292519943295"/>
     <axis xyz="0 0 1"/>
     <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
@@ -374,7 +374,7 @@
   <joint name="HL_j1" type="revolute">
     <parent link="body"/>
     <child link="HL_link1"/>
-    <origin xyz="-0.175 0.125 0" rpy="-6.123233995736765e-17 -0.7853981633974483 -1.5707963267948966"/>
+    <origin xyz="-0.175 0.125 0" rpy="-6.123233995736765e-17 -0.7853981633974483 -1.7453292519943295"/>
     <axis xyz="0 0 1"/>
     <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
@@ -541,7 +541,7 @@
   <joint name="HR_j1" type="revolute">
     <parent link="body"/>
     <child link="HR_link1"/>
-    <origin xyz="-0.175 -0.125 0" rpy="-6.123233995736765e-17 0.7853981633974483 -1.5707963267948968"/>
+    <origin xyz="-0.175 -0.125 0" rpy="-6.123233995736765e-17 0.7853981633974483 -1.3962634015954638"/>
     <axis xyz="0 0 1"/>
     <limit lower="-4.71238898038469" upper="4.71238898038469" effort="6.0" velocity="6.6"/>
   </joint>
