@@ -17,6 +17,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "app.cli_analysis",
     "app.cli_studio",
     "app.cli_study",
+    "app.cli_feedback",
 )
 
 

@@ -49,3 +49,31 @@ def whole_number(minimum: int, maximum: int | None = None) -> Callable[[str], in
         return value
 
     return parse
+
+
+def add_study_server_options(p: argparse.ArgumentParser, port: int, db: str, stimuli: str,
+                             what: str) -> None:
+    """The options every study server takes: --host, --port, --db, --stimuli, --seconds."""
+    from pathlib import Path
+
+    p.add_argument("--host", default="127.0.0.1",
+                   help="interface to bind (default 127.0.0.1; use the lab network's address "
+                        "to let a subject's machine in)")
+    p.add_argument("--port", type=whole_number(1, 65535), default=port,
+                   help=f"TCP port (default {port})")
+    p.add_argument("--db", type=Path, default=Path(db), help=f"the database (default {db})")
+    p.add_argument("--stimuli", default=stimuli,
+                   help="comma-separated poses (built-in names or files named after their "
+                        f"emotion, optionally @intensity); default {stimuli}")
+    p.add_argument("--seconds", type=in_range(0.0, 600.0), default=12.0,
+                   help=f"how long each gait is shown before the {what}, s (default 12)")
+
+
+def parse_stimuli(text: str) -> tuple[str, ...]:
+    """The --stimuli list, each checked to name its emotion (a clear error before serving)."""
+    from app.study.protocol import intended_emotion
+
+    stimuli = tuple(s.strip() for s in text.split(",") if s.strip())
+    for s in stimuli:
+        intended_emotion(s)
+    return stimuli

@@ -1,6 +1,8 @@
 """Analysis of emotive-gait study responses (thesis chapters 4-6).
 
-Pure numpy / scipy / pandas: importing it never imports viser or any UI module.
+Pure numpy / scipy / pandas: importing it never imports viser or any UI module. The feedback
+study's summary (table 7) is :mod:`app.analysis.feedback` (not imported here: it reads the
+questions from :mod:`app.study.feedback`).
 """
 
 from .agreement import CramersV, Kappa, cohens_kappa, cramers_v

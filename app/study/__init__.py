@@ -1,8 +1,15 @@
-"""The studies: the blind recognition study (protocol, storage, server).
-
-``app.study.protocol`` and ``app.study.store`` are UI-free; ``app.study.server`` serves it.
+"""The studies: the blind recognition study and the feedback study (protocol, storage,
+servers). ``protocol``, ``store`` and ``feedback`` are UI-free; ``server`` and
+``feedback_server`` serve them.
 """
 
+from app.study.feedback import (
+    FEEDBACK_QUESTIONS,
+    FEEDBACK_SCHEMA_SQL,
+    FeedbackQuestion,
+    FeedbackStore,
+    validate_form,
+)
 from app.study.protocol import (
     ANSWERS,
     CONSENT_TEXT,
@@ -16,6 +23,11 @@ from app.study.store import GENDERS, SESSIONS_SCHEMA_SQL, StudyStore
 
 __all__ = [
     "ANSWERS",
+    "FEEDBACK_QUESTIONS",
+    "FEEDBACK_SCHEMA_SQL",
+    "FeedbackQuestion",
+    "FeedbackStore",
+    "validate_form",
     "CONSENT_TEXT",
     "GENDERS",
     "SESSIONS_SCHEMA_SQL",

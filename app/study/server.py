@@ -81,11 +81,15 @@ def prepare_stimuli(config: StudyConfig) -> dict[str, Stimulus]:
         if intensity != 1.0:
             pose = pose.scaled(intensity)
         scale = max_stable_scale(pose, check_settings(pose, config.gait)).scale
-        seconds = max(config.protocol.stimulus_seconds, 2.0 / config.frame_rate)
+        shown = pose.scaled(scale)
+        # two whole cycles (the clip loops on its last cycle; at most a minute) and the
+        # stimulus time, at least three samples
+        cycle = config.gait.neutral_cycle_s / max(abs(shown.speed_factor), 1e-3)
+        seconds = max(config.protocol.stimulus_seconds, min(2 * cycle, 60.0),
+                      3.0 / config.frame_rate)
         run = simulate(pose, replace(config.gait, seconds=seconds, rate_hz=config.frame_rate,
                                      torques=False), scale)
-        out[name] = Stimulus(name, intended_emotion(name), pose.scaled(scale).content_hash(),
-                             scale, run)
+        out[name] = Stimulus(name, intended_emotion(name), shown.content_hash(), scale, run)
     return out
 
 
@@ -100,6 +104,7 @@ class Session:
     index: int = 0
     phase: str = "consent"
     handles: list = field(default_factory=list)
+    form: dict = field(default_factory=dict)
     view: RobotView | None = None
     lock: threading.RLock = field(default_factory=threading.RLock)
 
@@ -109,10 +114,17 @@ class Session:
         return self.trials[self.index] if self.index < len(self.trials) else None
 
 
-class StudyServer:
-    """A running blind study."""
+class SubjectServer:
+    """What every study server does for its subjects: a separate Viser server whose GUI and
+    scene are per-client, the cover text, age and gender, then each trial's gait followed by
+    the subclass's questions (:meth:`_ask`). Subclasses set the texts and the questions."""
 
-    def __init__(self, config: StudyConfig = StudyConfig()) -> None:
+    consent_text: str = CONSENT_TEXT
+    """The cover text before the study."""
+    saved_what: str = "answers"
+    """What the thank-you line says was saved."""
+
+    def __init__(self, config: StudyConfig) -> None:
         self.config = config
         self.store = StudyStore(config.database)
         self.stimuli = prepare_stimuli(config)
@@ -135,7 +147,10 @@ class StudyServer:
         session.view = RobotView(client, overlays=False)
         client.camera.position = (1.3, -0.6, 0.55)
         client.camera.look_at = (0.0, 0.0, 0.15)
-        self._show_consent(session)
+        with session.lock:
+            self._add(session, client.gui.add_markdown(self.consent_text))
+            agree = self._add(session, client.gui.add_button("I agree"))
+        agree.on_click(lambda _e: self._on_consent(session))
 
     def _disconnect(self, client: viser.ClientHandle) -> None:
         session = self.sessions.pop(client.client_id, None)
@@ -147,16 +162,11 @@ class StudyServer:
         for h in session.handles:
             h.remove()
         session.handles.clear()
+        session.form.clear()
 
     def _add(self, session: Session, handle):
         session.handles.append(handle)
         return handle
-
-    def _show_consent(self, session: Session) -> None:
-        gui = session.client.gui
-        self._add(session, gui.add_markdown(CONSENT_TEXT))
-        agree = self._add(session, gui.add_button("I agree"))
-        agree.on_click(lambda _e: self._on_consent(session))
 
     def _on_consent(self, session: Session) -> None:
         with session.lock:
@@ -171,24 +181,35 @@ class StudyServer:
             gender = self._add(session, gui.add_dropdown(
                 "Gender", ("Not given", *GENDERS), initial_value="Not given"))
             start = self._add(session, gui.add_button("Start"))
-            start.on_click(lambda _e: self._on_start(session, age.value, gender.value))
+        start.on_click(lambda _e: self._on_start(session, age.value, gender.value))
 
     def _on_start(self, session: Session, age_value, gender_value) -> None:
         with session.lock:
             if session.phase != "demographics":
                 return
-            # validated here: the browser can send anything
-            try:
+            try:  # validated here: the browser can send anything
                 age = int(age_value) if age_value not in (None, "", 0) else None
-            except (TypeError, ValueError):
+            except (TypeError, ValueError, OverflowError):
                 age = None
             if age is not None and not 18 <= age <= 120:
                 session.client.add_notification("Age", "Please give an age from 18 to 120, "
                                                 "or 0 to leave it out.", color="red")
                 return
             gender = gender_value if gender_value in GENDERS else None
-            self.store.start_session(session.subject, session.seed, age, gender)
+            try:
+                self.store.start_session(session.subject, session.seed, age, gender)
+            except Exception as exc:
+                session.client.add_notification(
+                    "Not saved", f"The session could not be started ({exc}); please tell the "
+                    "researcher.", color="red")
+                return
             self._next_trial(session)
+
+    # ---- trials --------------------------------------------------------------------------
+
+    def _intro(self, session: Session, trial: Trial) -> str:
+        """What the subject reads while the gait plays."""
+        return f"**Test {trial.index + 1} of {len(session.trials)}**: watch the robot walk."
 
     def _next_trial(self, session: Session) -> None:
         self._clear(session)
@@ -198,19 +219,19 @@ class StudyServer:
             session.phase = "done"
             self.store.finish_session(session.subject)
             self._add(session, gui.add_markdown(
-                f"**Thank you!** All {len(session.trials)} answers are saved. You may close "
-                "this page."))
+                f"**Thank you!** All {len(session.trials)} {self.saved_what} are saved. You "
+                "may close this page."))
             return
         session.phase = "watching"
-        n = len(session.trials)
-        self._add(session, gui.add_markdown(f"**Test {trial.index + 1} of {n}**: watch the "
-                                            "robot walk."))
+        self._add(session, gui.add_markdown(self._intro(session, trial)))
         threading.Thread(target=self._play, args=(session, trial.index), daemon=True).start()
 
     def _play(self, session: Session, index: int) -> None:
-        """Animate the trial's gait; after the stimulus time, ask (the robot keeps walking)."""
-        stim = self.stimuli[session.trials[index].stimulus]
-        run, period = stim.run, 1.0 / self.config.frame_rate
+        """Animate the trial's gait; after the stimulus time, ask (the robot keeps walking:
+        past the clip's end it goes back a whole cycle, so the loop has no jump)."""
+        run = self.stimuli[session.trials[index].stimulus].run
+        period = 1.0 / self.config.frame_rate
+        cycle = max(1, min(len(run.time), int(round(run.cycle_s * self.config.frame_rate))))
         k, asked = 0, False
         t_end = time.perf_counter() + self.config.protocol.stimulus_seconds
         while True:
@@ -220,9 +241,29 @@ class StudyServer:
                 if not asked and time.perf_counter() >= t_end:
                     self._ask(session, index)
                     asked = True
-            session.view.show(run, k % len(run.time))
+            session.view.show(run, k)
             k += 1
+            if k >= len(run.time):
+                k -= cycle
             time.sleep(period)
+
+    def _ask(self, session: Session, index: int) -> None:
+        """Show the questions of trial ``index`` (session.lock is held)."""
+        raise NotImplementedError
+
+    def stop(self) -> None:
+        """Stop serving (sessions end; their answers are already on disk)."""
+        for s in list(self.sessions.values()):
+            with s.lock:
+                s.phase = "gone"
+        self.server.stop()
+
+
+class StudyServer(SubjectServer):
+    """A running blind study: after each gait, the five answers of the thesis's form."""
+
+    def __init__(self, config: StudyConfig = StudyConfig()) -> None:
+        super().__init__(config)
 
     def _ask(self, session: Session, index: int) -> None:
         session.phase = "answering"
@@ -249,23 +290,20 @@ class StudyServer:
             session.index += 1
             self._next_trial(session)
 
-    def stop(self) -> None:
-        """Stop serving (sessions end; their answers are already on disk)."""
-        for s in list(self.sessions.values()):
-            with s.lock:
-                s.phase = "gone"
-        self.server.stop()
 
-
-def serve(config: StudyConfig = StudyConfig()) -> None:
-    """Run the study until interrupted."""
-    study = StudyServer(config)
-    print(f"emogait study on http://{config.host}:{config.port}, answers in {config.database} "
-          "(Ctrl-C stops)")
+def serve_until_interrupted(server: SubjectServer, what: str) -> None:
+    """Print where ``server`` serves, then block until Ctrl-C and stop it."""
+    c = server.config
+    print(f"emogait {what} on http://{c.host}:{c.port}, answers in {c.database} (Ctrl-C stops)")
     try:
         while True:
             time.sleep(1.0)
     except KeyboardInterrupt:
         pass
     finally:
-        study.stop()
+        server.stop()
+
+
+def serve(config: StudyConfig = StudyConfig()) -> None:
+    """Run the blind study until interrupted."""
+    serve_until_interrupted(StudyServer(config), "study")

@@ -30,7 +30,8 @@ GENDERS = ("Male", "Female", "Other", "Prefer not to say")
 """The gender choices of the form."""
 
 
-def _now() -> str:
+def now_utc() -> str:
+    """The current time as ISO 8601 UTC with milliseconds (the answers' time stamps)."""
     return datetime.now(UTC).isoformat(timespec="milliseconds")
 
 
@@ -69,7 +70,7 @@ class StudyStore:
             db.execute(
                 "INSERT INTO sessions (subject, seed, age, gender, started_at) "
                 "VALUES (?, ?, ?, ?, ?)",
-                (subject, seed, age, gender, _now()),
+                (subject, seed, age, gender, now_utc()),
             )
 
     def record_answer(self, subject: str, block: int, position: int, stimulus: str,
@@ -83,7 +84,7 @@ class StudyStore:
                 db.execute(
                     "INSERT INTO responses (subject, block, position, stimulus, response, "
                     "intended, pose_hash, answered_at) VALUES (?, ?, ?, ?, ?, ?, ?, ?)",
-                    (subject, block, position, stimulus, response, intended, pose_hash, _now()),
+                    (subject, block, position, stimulus, response, intended, pose_hash, now_utc()),
                 )
             except sqlite3.IntegrityError:
                 raise ValueError(
@@ -93,7 +94,8 @@ class StudyStore:
     def finish_session(self, subject: str) -> None:
         """Mark a session complete."""
         with self._lock, self._connect() as db:
-            db.execute("UPDATE sessions SET finished_at = ? WHERE subject = ?", (_now(), subject))
+            db.execute("UPDATE sessions SET finished_at = ? WHERE subject = ?",
+                       (now_utc(), subject))
 
     def count_answers(self, subject: str | None = None) -> int:
         """Answers on disk (of one subject, or all)."""
