@@ -207,7 +207,8 @@ def check_report(pose: Pose, args: argparse.Namespace) -> dict:
     result = max_stable_scale(pose, settings, method=args.search)
     authored = gait_summary(result.authored)
     keys = ("reachable", "min_singularity_margin_deg", "stable", "min_margin_mm",
-            "peak_torque_ratio", "within_joint_limits", "problems")
+            "peak_torque_ratio", "within_joint_limits", "min_leg_clearance_mm",
+            "peak_joint_speed_rad_s", "problems")
     out = {"pose": pose.name, "pose_hash": pose.content_hash()}
     out.update({k: authored[k] for k in keys})
     out["scale"] = result.scale
@@ -224,7 +225,9 @@ def cmd_check(args: argparse.Namespace) -> int:
         return 0
     print(f"pose {report['pose']} ({report['pose_hash'][:12]}) as authored:")
     print(f"  reachable: {report['reachable']}, joint limits: {report['within_joint_limits']}, "
-          f"singularity margin {report['min_singularity_margin_deg']:.1f} deg")
+          f"singularity margin {report['min_singularity_margin_deg']:.1f} deg, leg clearance "
+          f"{report['min_leg_clearance_mm']:.0f} mm, peak joint speed "
+          f"{report['peak_joint_speed_rad_s']:.1f} rad/s")
     print(f"  stable: {report['stable']}, min margin {report['min_margin_mm']:.1f} mm, "
           f"peak torque {report['peak_torque_ratio']:.0%} of limit")
     for problem in report["problems"]:
