@@ -165,3 +165,24 @@ def test_a_subject_session_end_to_end(study):
     assert result.summary.responses == n and result.summary.subjects == 1
     hits = np.diag(result.recognition.counts.to_numpy()).sum()
     assert hits == 12
+
+
+def test_analysis_per_stimulus_separates_intensities(tmp_path):
+    from app.analysis import analyze
+
+    db = tmp_path / "intensity.sqlite"
+    store = StudyStore(db)
+    for s in ("happy", "happy@0.5", "sad"):
+        store.register_stimulus(s, intended_emotion(s), s)
+    answers = {"happy": ["Happy"] * 5 + ["Neutral"], "happy@0.5": ["Happy", "Neutral", "Neutral"],
+               "sad": ["Sad", "Fear", "Fear"]}
+    pos = 0
+    for stimulus, responses in answers.items():
+        for r in responses:
+            pos += 1
+            store.record_answer("s1", 1, pos, stimulus, r, intended_emotion(stimulus), stimulus)
+    table = analyze(db).by_stimulus
+    assert table.loc["happy", "hit_rate"] == 5 / 6 and table.loc["happy@0.5", "hit_rate"] == 1 / 3
+    assert table.loc["happy@0.5", "intended"] == "Happy" and table.loc["sad", "Fear"] == 2
+    assert (table["wilson_low"] <= table["hit_rate"]).all()
+    assert (table["hit_rate"] <= table["wilson_high"]).all()

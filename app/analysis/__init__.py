@@ -36,6 +36,7 @@ from .recognition import (
     learning_effect,
     recognition_table,
     round_half_up,
+    stimulus_table,
     table_from_counts,
 )
 from .report import ReportFiles, write_report
@@ -76,6 +77,7 @@ __all__ = [
     "power_analysis",
     "recognition_table",
     "round_half_up",
+    "stimulus_table",
     "subject_accuracy",
     "subject_unbiased_hit_rates",
     "table_from_counts",

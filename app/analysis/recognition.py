@@ -166,3 +166,23 @@ def learning_effect(responses: pd.DataFrame) -> LearningEffect:
     )
     table.index.name = "emitted"
     return LearningEffect(table=table)
+
+
+def stimulus_table(responses: pd.DataFrame, alpha: float = 0.05) -> pd.DataFrame:
+    """Per stimulus (e.g. ``happy@0.5`` beside ``happy``, the thesis's intensity study): its
+    intended emotion, the counts of each answer, the hit rate and its Wilson interval."""
+    from .hits import wilson_interval
+
+    counts = pd.crosstab(responses["stimulus"], responses["response"]).reindex(
+        columns=list(EMOTIONS), fill_value=0).astype("int64")
+    intended = responses.groupby("stimulus")["intended"].first()
+    out = counts.copy()
+    out.insert(0, "intended", intended.reindex(counts.index))
+    n = counts.sum(axis=1)
+    hits = np.array([counts.loc[s, intended[s]] for s in counts.index])
+    out["n"] = n
+    out["hit_rate"] = hits / n.to_numpy()
+    out["wilson_low"], out["wilson_high"] = wilson_interval(hits, n.to_numpy(), alpha)
+    out.index.name = "stimulus"
+    out.columns.name = None
+    return out

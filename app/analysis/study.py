@@ -33,6 +33,7 @@ from .recognition import (
     block_tables,
     learning_effect,
     recognition_table,
+    stimulus_table,
 )
 
 
@@ -76,6 +77,9 @@ class StudyAnalysis:
     """Per emotion: subjects' mean Hu and p_c and Wagner's paired t-test."""
     subject_accuracy: SubjectAccuracy
     """Per-subject accuracy and subject-bootstrap intervals."""
+    by_stimulus: pd.DataFrame
+    """Per stimulus (several may share an emotion, e.g. at other intensities): intended
+    emotion, answer counts, hit rate and Wilson interval."""
 
 
 def analyze(
@@ -115,6 +119,7 @@ def analyze(
         unbiased_hit_rates=unbiased_hit_rates(counts),
         unbiased_hit_rates_by_subject=subject_unbiased_hit_rates(responses),
         subject_accuracy=subject_accuracy(responses, alpha, draws, seed),
+        by_stimulus=stimulus_table(responses, alpha),
     )
 
 
@@ -173,4 +178,5 @@ def analysis_to_dict(result: StudyAnalysis) -> dict:
         "unbiased_hit_rates": to_jsonable(result.unbiased_hit_rates),
         "unbiased_hit_rates_by_subject": to_jsonable(result.unbiased_hit_rates_by_subject),
         "subject_accuracy": to_jsonable(result.subject_accuracy),
+        "recognition_by_stimulus": to_jsonable(result.by_stimulus),
     }
