@@ -26,7 +26,7 @@ JSON_KEYS = {
     "stimuli", "recognition", "recognition_counts", "recognition_final_block",
     "recognition_final_block_counts", "recognition_by_block", "learning_effect", "chi2_thesis",
     "chi2_independence", "cramers_v", "kappa", "hit_rates", "unbiased_hit_rates",
-    "unbiased_hit_rates_by_subject", "subject_accuracy",
+    "unbiased_hit_rates_by_subject", "subject_accuracy", "recognition_by_stimulus",
 }  # fmt: skip
 
 
