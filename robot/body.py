@@ -54,6 +54,8 @@ class RobotIK:
     """Joint angles (..., 4, 7), rad, legs in LEGS order."""
     p_body_knee: np.ndarray
     """Knee points in the body frame (..., 4, 3), m."""
+    p_body_ankle: np.ndarray
+    """Ankle points actually solved for (after any pull-back), body frame (..., 4, 3), m."""
     clamped: np.ndarray
     """(..., 4) True where a foot target was out of reach and pulled back."""
     singular: np.ndarray
@@ -67,12 +69,14 @@ class RobotIK:
 def _pack(sols: list[LegIK], geometry: RobotGeometry) -> RobotIK:
     T_body_base, _ = leg_mounts(geometry)
     q = np.stack([s.q for s in sols], axis=-2)
-    pe = np.stack([s.p_elbow for s in sols], axis=-2)
-    p_body_knee = np.einsum("lij,...lj->...li", T_body_base[:, :3, :3], pe) + T_body_base[:, :3, 3]
+    def to_body(points):
+        p = np.stack(points, axis=-2)
+        return np.einsum("lij,...lj->...li", T_body_base[:, :3, :3], p) + T_body_base[:, :3, 3]
     lo, hi = np.array(geometry.joint_lower), np.array(geometry.joint_upper)
     return RobotIK(
         q=q,
-        p_body_knee=p_body_knee,
+        p_body_knee=to_body([s.p_elbow for s in sols]),
+        p_body_ankle=to_body([s.p_ankle for s in sols]),
         clamped=np.stack([s.clamped for s in sols], axis=-1),
         singular=np.stack([s.singular for s in sols], axis=-2),
         singularity_margin=np.stack([s.singularity_margin for s in sols], axis=-2),
@@ -196,19 +200,23 @@ def _segment_distance(p1, q1, p2, q2):
     return np.linalg.norm(p1 + d1 * s[..., None] - p2 - d2 * t[..., None], axis=-1)
 
 
-def leg_clearance(q: np.ndarray, geometry: RobotGeometry = DEFAULT_GEOMETRY) -> np.ndarray:
-    """(...,) the smallest gap (m) between the thigh and shank tubes of different legs for
-    joint angles (..., 4, 7): the distance of their axes less both radii (< 0: they collide)."""
-    fk = robot_fk(q, geometry)
-    hip, knee, ankle = fk.p_hip, fk.p_knee, fk.p_ankle
+def tube_clearance(p_hip: np.ndarray, p_knee: np.ndarray, p_ankle: np.ndarray,
+                   geometry: RobotGeometry = DEFAULT_GEOMETRY) -> np.ndarray:
+    """(...,) the smallest gap (m) between the thigh and shank tubes of different legs, from
+    hip, knee and ankle points (..., 4, 3): the distance of their axes less both radii."""
     r_thigh, r_shank = geometry.links[2].size[0], geometry.links[4].size[0]
-    segments = [(hip, knee, r_thigh), (knee, ankle, r_shank)]
-    gap = np.full(q.shape[:-2], np.inf)
-    for la in range(4):
-        for lb in range(la + 1, 4):
-            for pa, qa, ra in segments:
-                for pb, qb, rb in segments:
-                    d = _segment_distance(pa[..., la, :], qa[..., la, :], pb[..., lb, :],
-                                          qb[..., lb, :])
-                    gap = np.minimum(gap, d - ra - rb)
-    return gap
+    # every tube (2 per leg) against every tube of another leg, in one batched call
+    start = np.concatenate([np.broadcast_to(p_hip, p_knee.shape), p_knee], axis=-2)
+    end = np.concatenate([p_knee, p_ankle], axis=-2)  # (..., 8, 3): thighs then shanks
+    radius = np.array([r_thigh] * 4 + [r_shank] * 4)
+    leg = np.array([0, 1, 2, 3] * 2)
+    i, j = np.array([(a, b) for a in range(8) for b in range(8) if leg[a] < leg[b]]).T
+    d = _segment_distance(start[..., i, :], end[..., i, :], start[..., j, :], end[..., j, :])
+    return (d - radius[i] - radius[j]).min(axis=-1)
+
+
+def leg_clearance(q: np.ndarray, geometry: RobotGeometry = DEFAULT_GEOMETRY) -> np.ndarray:
+    """:func:`tube_clearance` of joint angles (..., 4, 7) through the forward kinematics
+    (< 0: two legs collide)."""
+    fk = robot_fk(q, geometry)
+    return tube_clearance(fk.p_hip, fk.p_knee, fk.p_ankle, geometry)

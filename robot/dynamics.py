@@ -98,17 +98,27 @@ def leg_base_wrenches(
     model = pin.Model(dm.model)
     model.gravity = pin.Motion.Zero()
     data = model.createData()
-    sel = np.asarray(legs, dtype=float)[..., None]
+    legs = np.asarray(legs, dtype=bool)
+    sel = legs.astype(float)[..., None]
     qf, vf, af = _flat(dm, q), _flat(dm, v * sel), _flat(dm, a * sel)
-    out = np.zeros((len(qf), 6))
+    f_local = np.zeros((len(qf), 4, 6))  # joint 1's transmitted force in its own frame
+    chosen = [np.flatnonzero(row) for row in legs]
     for k in range(len(qf)):
         pin.rnea(model, data, qf[k], vf[k], af[k])
-        for li in np.flatnonzero(legs[k]):
-            j = dm.hip_joint[li]
-            # rnea leaves data.oMi alone; joint 1's parent is the body, so liMi is ^body M_j1
-            f = data.liMi[j].act(data.f[j])
-            out[k, :3] += f.linear
-            out[k, 3:] += f.angular
+        for li in chosen[k]:
+            f_local[k, li] = data.f[dm.hip_joint[li]].vector
+    # joint 1's parent is the body: ^body M_j1 = (its placement) Rz(q1), done in numpy
+    out = np.zeros((len(qf), 6))
+    for li in range(4):
+        place = model.jointPlacements[dm.hip_joint[li]]
+        c, s_ = np.cos(q[:, li, 0]), np.sin(q[:, li, 0])
+        Rz = np.zeros((len(qf), 3, 3))
+        Rz[:, 0, 0], Rz[:, 0, 1], Rz[:, 1, 0], Rz[:, 1, 1], Rz[:, 2, 2] = c, -s_, s_, c, 1.0
+        R = place.rotation @ Rz
+        lin = np.einsum("nij,nj->ni", R, f_local[:, li, :3])
+        ang = np.einsum("nij,nj->ni", R, f_local[:, li, 3:]) + np.cross(place.translation, lin)
+        out[:, :3] += lin
+        out[:, 3:] += ang
     return out
 
 

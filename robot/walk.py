@@ -18,7 +18,7 @@ from robot.balance import (
     polygon_margin,
     support_geometry,
 )
-from robot.body import leg_clearance, robot_ik_tracked
+from robot.body import robot_ik_tracked, tube_clearance
 from robot.dynamics import (
     GRAVITY,
     centre_of_pressure,
@@ -307,7 +307,8 @@ def simulate(
         torque = joint_torques(dm, ev.q, ev.v, ev.a, plan.posture.R_world_body, forces, geometry)
         ratio = np.abs(torque) / dm.effort_limit
 
-    clearance = leg_clearance(ev.q, geometry)
+    hips = np.stack([geometry.hip_position(leg) for leg in LEGS])
+    clearance = tube_clearance(hips, ev.ik.p_body_knee, ev.ik.p_body_ankle, geometry)
     problems = _problems(plan.time, margin, ev.ik.clamped, ev.q, ratio, geometry,
                          settings.torque_limits_count, clearance)
     return GaitResult(
