@@ -4,8 +4,9 @@ Run by hand: ``python benchmarks/gait.py``. Prints, with the machine's core coun
 - simulated seconds per compute second of 60 s of gait at 100 Hz with balance, the swing
   leg's Newton-Euler dynamics and all 28 joint torques (target: at least 100), beside a
   baseline measured in the same run: the same gait without balance and torques;
-- for each built-in final pose, the wall time of the shrink search of ``pose check``
-  (target: under 2 s), beside the time of one gait evaluation of that pose.
+- for each built-in pose (and three at twice their deviation, which need shrinking), the
+  wall time of the shrink search of ``pose check`` (target: under 2 s), beside the time of
+  one gait evaluation of that pose.
 """
 
 from __future__ import annotations
@@ -45,8 +46,10 @@ def main() -> None:
     t_zmp = best_of(lambda: simulate(pose, zmp))
     print(f"full dynamics + ZMP-planned xy sway + torques:    {t_zmp:.3f} s  "
           f"real-time factor {60.0 / t_zmp:.0f}")
-    for name in ("neutral", "happy", "sad", "angry", "fearful"):
-        p = Pose.builtin(name)
+    poses = [(n, Pose.builtin(n)) for n in Pose.builtin_names()]
+    # and emphatic poses (twice the deviation) that the search has to shrink
+    poses += [(f"{n}x2", Pose.builtin(n).scaled(2.0)) for n in ("happy", "angry", "fearful")]
+    for name, p in poses:
         settings = check_settings(p)
         t_one = best_of(lambda p=p, s=settings: simulate(p, s))
         result = None
@@ -56,7 +59,7 @@ def main() -> None:
             result = max_stable_scale(p, s)
 
         t_check = best_of(search)
-        print(f"pose check {name:8s}: {t_check:.2f} s ({result.evaluations} gait runs, scale "
+        print(f"pose check {name:16s}: {t_check:.2f} s ({result.evaluations} gait runs, scale "
               f"{result.scale:.2f}); one run {t_one:.3f} s, ratio {t_check / t_one:.1f}")
 
 

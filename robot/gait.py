@@ -161,6 +161,10 @@ def crawl(
     )
 
 
+MAX_SAMPLES = 2_000_000
+"""Longest run, in samples (about 5 h of gait at 100 Hz; a few GB of arrays)."""
+
+
 def time_grid(seconds: float, rate_hz: float) -> np.ndarray:
     """Sample times 0, 1/rate, ... below ``seconds`` (validated)."""
     if not (np.isfinite(seconds) and seconds > 0):
@@ -168,4 +172,7 @@ def time_grid(seconds: float, rate_hz: float) -> np.ndarray:
     if not (np.isfinite(rate_hz) and 1 <= rate_hz <= 10_000):
         raise ValueError(f"rate must be between 1 and 10000 Hz, got {rate_hz!r}")
     n = int(np.floor(seconds * rate_hz + 1e-9))
+    if n > MAX_SAMPLES:
+        raise ValueError(f"{seconds:g} s at {rate_hz:g} Hz is {n} samples, more than "
+                         f"{MAX_SAMPLES}; shorten the time span or lower the rate")
     return np.arange(max(n, 2)) / rate_hz

@@ -398,10 +398,26 @@ class ShrinkResult:
 
 
 def check_settings(pose: Pose, settings: GaitSettings | None = None) -> GaitSettings:
-    """Settings for judging a pose: two full cycles (the first settles the balance)."""
+    """Settings for judging a pose: two full cycles (the first settles the balance), sampled
+    at the settings' rate but at most 1000 samples a cycle (a very slow pose's cycle is long)."""
     settings = settings or GaitSettings()
-    cycle = settings.neutral_cycle_s / max(abs(pose.speed_factor), 1e-9)
-    return replace(settings, seconds=2.0 * cycle)
+    s = abs(pose.speed_factor)
+    if s == 0:
+        raise ValueError(f"pose {pose.name!r}: speed_factor is 0; the crawl needs a nonzero "
+                         "speed factor (negative walks backward)")
+    cycle = settings.neutral_cycle_s / s
+    rate = min(settings.rate_hz, max(1.0, 1000.0 / cycle))
+    return replace(settings, seconds=2.0 * cycle, rate_hz=rate)
+
+
+def _judge(pose: Pose, settings: GaitSettings | None, scale: float,
+           geometry: RobotGeometry) -> GaitResult | None:
+    """The gait of ``pose`` at ``scale`` over two of its own cycles (None: it cannot walk,
+    its speed factor being 0 at this scale)."""
+    shown = pose.scaled(scale)
+    if shown.speed_factor == 0:
+        return None
+    return simulate(pose, check_settings(shown, settings), scale, geometry)
 
 
 def max_stable_scale(
@@ -414,34 +430,39 @@ def max_stable_scale(
     """Reduce the pose's deviation from neutral along its own direction (the thesis) until
     its gait runs stable; the largest stable scale in [0, 1] to ``resolution``.
 
-    ``method="bisect"`` (about 8 runs) assumes the unstable scales lie above the stable ones;
-    ``method="scan"`` walks down from 1 one resolution step at a time and so finds the largest
-    stable scale whatever the shape of the stable set.
+    Each scale is judged over two cycles of its own gait (``check_settings``; the other
+    settings as given). ``method="bisect"`` (about 8 runs) assumes the unstable scales lie
+    above the stable ones; ``method="scan"`` walks down from 1 one resolution step at a time
+    and so finds the largest stable scale whatever the shape of the stable set.
     """
     if method not in ("bisect", "scan"):
         raise ValueError(f"method must be 'bisect' or 'scan', got {method!r}")
     steps = int(round(1.0 / resolution))
-    authored = simulate(pose, settings, 1.0, geometry)
+    authored = simulate(pose, check_settings(pose, settings), 1.0, geometry)
     evals = 1
     if authored.stable:
         return ShrinkResult(1.0, authored, authored, evals)
+
+    def stable_at(k: int) -> GaitResult | None:
+        nonlocal evals
+        evals += 1
+        run = _judge(pose, settings, k / steps, geometry)
+        return run if run is not None and run.stable else None
+
     if method == "scan":
         for k in range(steps - 1, -1, -1):
-            run = simulate(pose, settings, k / steps, geometry)
-            evals += 1
-            if run.stable:
+            run = stable_at(k)
+            if run is not None:
                 return ShrinkResult(k / steps, authored, run, evals)
         return ShrinkResult(0.0, authored, None, evals)
-    lo_run = simulate(pose, settings, 0.0, geometry)
-    evals += 1
-    if not lo_run.stable:
+    lo_run = stable_at(0)
+    if lo_run is None:
         return ShrinkResult(0.0, authored, None, evals)
     lo, hi = 0, steps  # lo stable, hi unstable (in units of resolution)
     while hi - lo > 1:
         mid = (lo + hi) // 2
-        run = simulate(pose, settings, mid / steps, geometry)
-        evals += 1
-        if run.stable:
+        run = stable_at(mid)
+        if run is not None:
             lo, lo_run = mid, run
         else:
             hi = mid

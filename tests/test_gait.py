@@ -355,3 +355,15 @@ def test_zmp_plan_solves_the_cart_table_model():
     # a point outside goes to the boundary
     out = ~inside
     assert np.allclose(polygon_margin(tris[out], target[out]), 0, atol=1e-12)
+
+
+def test_shrinking_through_zero_speed_does_not_stop_the_search():
+    d = unbalanceable_pose().to_dict()
+    d["speed_factor"] = -1.0  # the scaled speed 1 + a (s - 1) is 0 at a = 0.5, a grid point
+    pose = Pose.from_dict(d)
+    result = max_stable_scale(pose)
+    assert result.stable is not None and result.stable.stable
+    assert pose.scaled(result.scale).speed_factor != 0
+    zero = Pose.from_dict({**d, "speed_factor": 0.0})
+    with pytest.raises(ValueError, match="speed_factor is 0"):
+        max_stable_scale(zero)
