@@ -18,7 +18,7 @@ from robot.balance import (
     polygon_margin,
     support_geometry,
 )
-from robot.body import robot_ik_tracked, tube_clearance
+from robot.body import RobotIK, robot_ik_tracked, tube_clearance
 from robot.dynamics import (
     GRAVITY,
     centre_of_pressure,
@@ -168,13 +168,21 @@ class _Pass:
     """One kinematic and dynamic evaluation of a plan under a body shift."""
 
     p_world_body: np.ndarray
+    """(N, 3) body origin in the world, shift included, m."""
     p_body_foot: np.ndarray
+    """(N, 4, 3) foot targets in the body frame, m."""
     q: np.ndarray
+    """(N, 4, 7) joint angles, unwrapped in time, rad."""
     v: np.ndarray
+    """(N, 4, 7) joint rates used by the dynamics, rad/s."""
     a: np.ndarray
-    ik: object
+    """(N, 4, 7) joint accelerations used by the dynamics, rad/s^2."""
+    ik: RobotIK
+    """The IK solution with its diagnostics."""
     com_world: np.ndarray
+    """(N, 3) whole-robot centre of mass in the world, m."""
     wrench: np.ndarray | None
+    """(N, 6) dynamic wrench the ground supplies (body frame, about the body origin)."""
 
 
 def _kinematics(plan, targets, shift, dm, geometry, dyn_from: _Pass | None = None) -> _Pass:
