@@ -530,6 +530,10 @@ def gait_summary(result: GaitResult) -> dict:
         "min_leg_clearance_mm": float(result.clearance.min() * 1000),
         "peak_joint_speed_rad_s": float(result.joint_speed.max()),
         "peak_torque_ratio": result.peak_torque_ratio,
+        "peak_torque_ratio_by_joint": (
+            {f"{leg}_j{j + 1}": float(result.torque_ratio[:, i, j].max())
+             for i, leg in enumerate(LEGS) for j in range(7)}
+            if result.torque_ratio is not None else None),
         "problems": list(result.problems),
     }
 

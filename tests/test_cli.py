@@ -70,6 +70,8 @@ def test_gait_csv_is_what_the_robot_needs(tmp_path):
     assert all(abs(v - 0.75) < 1e-9 for v in out["duty_factor"].values())
     assert abs(out["body_velocity_mm_s"] - 20.0) < 1e-6 and out["cycle_s"] == 4.0
     assert out["stable"]
+    by_joint = out["peak_torque_ratio_by_joint"]
+    assert len(by_joint) == 28 and max(by_joint.values()) == out["peak_torque_ratio"]
     df = pd.read_csv(csv)
     joints = [f"{leg}_j{i}" for leg in LEGS for i in range(1, 8)]
     for col in ["time_s", "body_x_mm", "body_y_mm", "body_z_mm", *joints, "swing_leg",
