@@ -239,3 +239,56 @@ def cmd_check(args: argparse.Namespace) -> int:
         print(f"largest stable scale {report['scale']:.2f}: min margin {at['min_margin_mm']:.1f} "
               f"mm, peak torque {at['peak_torque_ratio']:.0%} of limit")
     return 0
+
+
+# ---- pose tune-buffer ----------------------------------------------------------------------
+
+
+@pose_command
+def add_tune_buffer(sub: SubParsers) -> argparse.ArgumentParser:
+    """``pose tune-buffer POSE [--json] [--save FILE]``."""
+    from app.cli_gait import add_gait_options
+
+    p = sub.add_parser(
+        "tune-buffer",
+        help="tune a pose's balance buffer (the thesis tuned it by hand per emotion)",
+        description="Walk POSE with buffer fractions 0 to 0.7 and pick the stable one whose "
+        "gait keeps the largest margin (ties go to the smaller buffer).",
+    )
+    p.add_argument("pose", metavar="POSE", help="a built-in name or a pose file")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--save", metavar="FILE", help="write the pose with the tuned buffer")
+    add_gait_options(p)
+    p.set_defaults(func=cmd_tune_buffer)
+    return p
+
+
+def cmd_tune_buffer(args: argparse.Namespace) -> int:
+    """Print the tuning (text or JSON) and optionally save the tuned pose."""
+    from app.cli_gait import settings_from_args
+    from robot.walk import tune_buffer
+
+    pose = Pose.resolve(args.pose)
+    t = tune_buffer(pose, settings_from_args(args))
+    rows = [{"fraction": float(f), "min_margin_mm": float(m * 1000),
+             "max_shift_mm": float(s * 1000), "stable": bool(ok)}
+            for f, m, s, ok in zip(t.fractions, t.min_margin, t.max_shift, t.stable, strict=True)]
+    saved = None
+    if args.save and t.best is not None:
+        tuned = Pose.from_dict({**pose.to_dict(), "balance_buffer_fraction": t.best})
+        tuned.save(args.save)
+        saved = args.save
+    if args.json:
+        print(json.dumps({"pose": pose.name, "best": t.best, "tried": rows, "saved": saved},
+                         indent=2))
+        return 0
+    print(f"pose {pose.name}: buffer fraction, min margin, max shift")
+    for r in rows:
+        mark = " <- best" if r["fraction"] == t.best else ""
+        print(f"  {r['fraction']:.2f}  {r['min_margin_mm']:7.1f} mm  {r['max_shift_mm']:6.1f} mm"
+              f"  {'stable' if r['stable'] else 'NOT stable'}{mark}")
+    if t.best is None:
+        print("  no buffer fraction gives a stable gait: shrink the pose (pose check)")
+    if saved:
+        print(f"wrote {saved}")
+    return 0

@@ -575,3 +575,50 @@ def live_shrink_step(state: LiveShrink, stable: bool) -> LiveShrink:
         return replace(state, scale=min(top, round(state.scale + state.step_up, 6)),
                        stable_cycles=0)
     return replace(state, stable_cycles=n)
+
+
+@dataclass(frozen=True)
+class BufferTuning:
+    """The balance buffer of one pose tuned as the thesis did by hand, per emotion: the
+    fraction whose gait keeps the largest margin."""
+
+    fractions: np.ndarray
+    """Buffer fractions tried."""
+    min_margin: np.ndarray
+    """Smallest stability margin of each one's gait, m."""
+    max_shift: np.ndarray
+    """Largest balance shift of each one's gait, m."""
+    stable: np.ndarray
+    """Whether each one's gait is stable."""
+    best: float | None
+    """The stable fraction with the largest margin (the smallest such within 1 mm), or None."""
+
+
+def tune_buffer(
+    pose: Pose,
+    settings: GaitSettings | None = None,
+    fractions: np.ndarray | None = None,
+    geometry: RobotGeometry = DEFAULT_GEOMETRY,
+) -> BufferTuning:
+    """Walk ``pose`` with each buffer fraction (default 0 to 0.7 in steps of 0.05) over two
+    cycles and pick the stable one with the largest margin; ties (within 1 mm) go to the
+    smaller buffer, which sways the body less."""
+    if fractions is None:
+        fractions = np.round(np.arange(0.0, 0.701, 0.05), 2)
+    fractions = np.asarray(fractions, dtype=float)
+    if fractions.ndim != 1 or not len(fractions) or np.any((fractions < 0) | (fractions >= 1)):
+        raise ValueError("buffer fractions must be a non-empty list of numbers in [0, 1)")
+    margins, shifts, stable = [], [], []
+    base = pose.to_dict()
+    for f in fractions:
+        p = Pose.from_dict({**base, "balance_buffer_fraction": float(f)})
+        run = simulate(p, check_settings(p, settings), 1.0, geometry)
+        margins.append(run.min_margin)
+        shifts.append(float(np.abs(run.shift).max()))
+        stable.append(run.stable)
+    margins, stable = np.array(margins), np.array(stable)
+    best = None
+    if stable.any():
+        top = margins[stable].max()
+        best = float(fractions[stable & (margins >= top - 0.001)].min())
+    return BufferTuning(fractions, margins, np.array(shifts), stable, best)

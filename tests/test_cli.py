@@ -95,3 +95,15 @@ def test_gait_without_balance_runs_the_bare_cpg():
     out = json.loads(emogait("gait", "neutral", "--seconds", "4", "--no-balance",
                              "--json").stdout)
     assert out["scale"] == 1.0 and out["max_shift_mm"] == 0.0
+
+
+def test_pose_tune_buffer_saves_the_tuned_pose(tmp_path):
+    out_file = tmp_path / "sad-tuned.json"
+    out = json.loads(emogait("pose", "tune-buffer", "sad", "--json", "--save",
+                             str(out_file)).stdout)
+    assert out["best"] is not None and out["saved"] == str(out_file)
+    tuned = Pose.load(out_file)
+    assert tuned.balance_buffer_fraction == out["best"]
+    best = max(r["min_margin_mm"] for r in out["tried"] if r["stable"])
+    chosen = next(r for r in out["tried"] if r["fraction"] == out["best"])
+    assert chosen["stable"] and chosen["min_margin_mm"] >= best - 1.0

@@ -367,3 +367,17 @@ def test_shrinking_through_zero_speed_does_not_stop_the_search():
     zero = Pose.from_dict({**d, "speed_factor": 0.0})
     with pytest.raises(ValueError, match="speed_factor is 0"):
         max_stable_scale(zero)
+
+
+def test_buffer_tuning_picks_the_stable_fraction_with_the_largest_margin():
+    from robot.walk import tune_buffer
+
+    t = tune_buffer(Pose.builtin("neutral"), fractions=[0.0, 0.1, 0.2, 0.4])
+    assert t.best in (0.1, 0.2, 0.4)
+    chosen = list(t.fractions).index(t.best)
+    assert t.stable[chosen]
+    assert t.min_margin[chosen] >= t.min_margin[t.stable].max() - 0.001
+    # a larger buffer keeps the centre of pressure further inside, at the cost of more sway
+    assert t.min_margin[3] > t.min_margin[1] and t.max_shift[3] >= t.max_shift[1]
+    with pytest.raises(ValueError, match="buffer fractions"):
+        tune_buffer(Pose.builtin("neutral"), fractions=[1.2])
