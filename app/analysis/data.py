@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import sqlite3
 from collections.abc import Iterable
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -193,13 +194,25 @@ def summarize_responses(responses: pd.DataFrame) -> ResponseSummary:
     )
 
 
-def _read_sqlite(path: Path) -> pd.DataFrame:
+@contextmanager
+def read_only_database(path: Path, what: str = ""):
+    """An SQLite file opened read-only, with the set of its table names; sqlite errors
+    become AnalysisInputError naming ``what`` and the file."""
     try:
         con = sqlite3.connect(f"{path.resolve().as_uri()}?mode=ro", uri=True)
     except sqlite3.Error as exc:
-        raise AnalysisInputError(f"cannot open study database {path}: {exc}") from exc
+        raise AnalysisInputError(f"cannot open {what}{path}: {exc}") from exc
     try:
         tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+        yield con, tables
+    except sqlite3.Error as exc:
+        raise AnalysisInputError(f"cannot read {what}{path}: {exc}") from exc
+    finally:
+        con.close()
+
+
+def _read_sqlite(path: Path) -> pd.DataFrame:
+    with read_only_database(path, "study database ") as (con, tables):
         if "responses" not in tables:
             raise AnalysisInputError(
                 f"study database {path} has no table 'responses' (tables: "
@@ -212,10 +225,6 @@ def _read_sqlite(path: Path) -> pd.DataFrame:
             if {"stimulus", "intended"} <= cols:
                 rows = con.execute("SELECT stimulus, intended FROM stimuli").fetchall()
                 lookup = {str(s): i for s, i in rows if s is not None and i is not None}
-    except sqlite3.Error as exc:
-        raise AnalysisInputError(f"cannot read study database {path}: {exc}") from exc
-    finally:
-        con.close()
     frame = frame.drop(columns=["id"], errors="ignore")
     if "intended" in frame.columns and frame["intended"].isna().all():
         frame = frame.drop(columns=["intended"])

@@ -4,12 +4,11 @@ emotion, the mean rating (-2..2) and the word of the scale nearest to it. UI-fre
 from __future__ import annotations
 
 import math
-import sqlite3
 from pathlib import Path
 
 import pandas as pd
 
-from app.analysis.data import EMOTIONS, AnalysisInputError
+from app.analysis.data import EMOTIONS, AnalysisInputError, read_only_database
 from app.study.feedback import COMMENT_KEY, FEEDBACK_QUESTIONS, QUESTIONS_BY_KEY
 
 FEEDBACK_COLUMNS: tuple[str, ...] = ("subject", "position", "stimulus", "told_emotion",
@@ -24,22 +23,13 @@ def load_feedback(db: str | Path) -> pd.DataFrame:
     path = Path(db)
     if not path.is_file():
         raise AnalysisInputError(f"{path} is not a file; give the feedback study's database")
-    try:
-        con = sqlite3.connect(f"{path.resolve().as_uri()}?mode=ro", uri=True)
-    except sqlite3.Error as exc:
-        raise AnalysisInputError(f"cannot open {path}: {exc}") from exc
-    try:
-        tables = {r[0] for r in con.execute("SELECT name FROM sqlite_master WHERE type='table'")}
+    with read_only_database(path) as (con, tables):
         if "feedback" not in tables:
             raise AnalysisInputError(f"{path} has no table 'feedback'; is it the feedback "
                                      "study's database (emogait feedback-study --db)?")
         frame = pd.read_sql_query(
             f"SELECT {', '.join(FEEDBACK_COLUMNS)} FROM feedback ORDER BY subject, position, id",
             con)
-    except sqlite3.DatabaseError as exc:
-        raise AnalysisInputError(f"cannot read {path}: {exc}") from exc
-    finally:
-        con.close()
     _check(frame, path)
     return frame
 
