@@ -19,6 +19,7 @@ from pathlib import Path
 import viser
 
 from app.scene import RobotView
+from app.serving import run_until_interrupted
 from robot.pose import Pose, PoseError
 from robot.walk import (
     COP_MODELS,
@@ -376,11 +377,4 @@ class Studio:
 def serve(config: StudioConfig = StudioConfig()) -> None:
     """Run the studio until interrupted."""
     studio = Studio(config)
-    print(f"emogait studio on http://{config.host}:{config.port} (Ctrl-C stops)")
-    try:
-        while True:
-            time.sleep(1.0)
-    except KeyboardInterrupt:
-        pass
-    finally:
-        studio.stop()
+    run_until_interrupted(f"emogait studio on http://{config.host}:{config.port}", studio.stop)

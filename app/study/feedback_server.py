@@ -112,16 +112,9 @@ class FeedbackServer(SubjectServer):
                 session.client.add_notification("Please check your answers", str(exc),
                                                 color="red")
                 return
-            try:
-                self.feedback.record_form(session.subject, trial.position, trial.stimulus,
-                                          stim.intended, stim.pose_hash, answers, comment)
-            except Exception as exc:  # the form is not on disk: keep it open
-                session.client.add_notification(
-                    "Not saved", f"Your answers could not be saved ({exc}); please tell the "
-                    "researcher.", color="red")
-                return
-            session.index += 1
-            self._next_trial(session)
+            self._save_then_advance(session, "answers", lambda: self.feedback.record_form(
+                session.subject, trial.position, trial.stimulus, stim.intended,
+                stim.pose_hash, answers, comment))
 
 
 def serve(config: StudyConfig = FEEDBACK_CONFIG) -> None:

@@ -18,6 +18,7 @@ from pathlib import Path
 import viser
 
 from app.scene import RobotView
+from app.serving import run_until_interrupted
 from app.study.protocol import (
     ANSWERS,
     CONSENT_TEXT,
@@ -251,6 +252,19 @@ class SubjectServer:
         """Show the questions of trial ``index`` (session.lock is held)."""
         raise NotImplementedError
 
+    def _save_then_advance(self, session: Session, what: str, write) -> None:
+        """Run ``write`` (which commits the trial's answers); only when it succeeded start the
+        next trial, else keep this one open and tell the subject."""
+        try:
+            write()
+        except Exception as exc:  # not on disk: keep the trial open
+            session.client.add_notification(
+                "Not saved", f"Your {what} could not be saved ({exc}); please tell the "
+                "researcher.", color="red")
+            return
+        session.index += 1
+        self._next_trial(session)
+
     def stop(self) -> None:
         """Stop serving (sessions end; their answers are already on disk)."""
         for s in list(self.sessions.values()):
@@ -279,29 +293,16 @@ class StudyServer(SubjectServer):
                 return  # a stale, repeated or forged click
             trial = session.trials[index]
             stim = self.stimuli[trial.stimulus]
-            try:
-                self.store.record_answer(session.subject, trial.block, trial.position,
-                                         trial.stimulus, label, stim.intended, stim.pose_hash)
-            except Exception as exc:  # the answer is not on disk: keep the trial open
-                session.client.add_notification(
-                    "Not saved", f"Your answer could not be saved ({exc}); please tell the "
-                    "researcher.", color="red")
-                return
-            session.index += 1
-            self._next_trial(session)
+            self._save_then_advance(session, "answer", lambda: self.store.record_answer(
+                session.subject, trial.block, trial.position, trial.stimulus, label,
+                stim.intended, stim.pose_hash))
 
 
 def serve_until_interrupted(server: SubjectServer, what: str) -> None:
     """Print where ``server`` serves, then block until Ctrl-C and stop it."""
     c = server.config
-    print(f"emogait {what} on http://{c.host}:{c.port}, answers in {c.database} (Ctrl-C stops)")
-    try:
-        while True:
-            time.sleep(1.0)
-    except KeyboardInterrupt:
-        pass
-    finally:
-        server.stop()
+    run_until_interrupted(f"emogait {what} on http://{c.host}:{c.port}, answers in "
+                          f"{c.database}", server.stop)
 
 
 def serve(config: StudyConfig = StudyConfig()) -> None:
